@@ -2,7 +2,7 @@
 #   make run   installs the dependencies, builds Release and runs the default scene
 #   make test  installs the dependencies, builds and runs every test (ctest, MPI included)
 JOBS ?= $(shell nproc)
-SCENE ?= inputs/examples/block_compress.yaml
+SCENE ?= inputs/examples/block_slide.yaml
 export OMPI_ALLOW_RUN_AS_ROOT := 1
 export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM := 1
 

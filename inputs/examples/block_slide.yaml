@@ -1,9 +1,16 @@
-# What it shows: the scene of DESIGN section 4. A neo-Hookean tread block (20 x 20 x 10 mm,
-# 8 x 8 x 4 reduced hex8) is pressed by a rigid plate (120 N = 0.3 MPa mean pressure, smooth
-# step over 2 ms, plate held in x and y) onto a flat road, which then slides in x at 0.1 m/s.
-# Friction: mu = mu0 (p/p_ref)^-k with PCAM areas. F-bar elements: with `reduced` the leading
-# edge of a sliding block develops an hourglass mode (docs/theory.md section 3). The block
-# sticks until its shear reaches mu N (about 30 ms), then slides.
+# What it shows: the scene of DESIGN section 4, run by `make run`. A neo-Hookean tread block
+# (20 x 20 x 10 mm, 8 x 8 x 4 hex8) is pressed by a rigid plate (120 N = 0.3 MPa mean pressure,
+# smooth step over 2 ms, plate held in x and y) onto a flat road, which then slides in x at
+# 0.1 m/s. Friction: mu = mu0 (p/p_ref)^-k with PCAM areas. The block sticks until its shear
+# reaches mu N (about 20 ms), then slides; mu_eff settles at 0.583 (below mu0 = 0.6 because the
+# edges carry more than p_ref). Where it differs from the DESIGN example, and why:
+#  - F-bar elements: with `reduced` and hourglass stiffness 0.03 the leading edge deforms in a
+#    spurious mode and mu_eff drops by ~18 % (docs/sliding_stability.md);
+#  - damping 6000 1/s: steady sliding of a held block is unstable (a 19 kHz friction-induced
+#    mode grows at ~2600 1/s); mass-proportional damping above 5000-6000 1/s suppresses it
+#    without changing the steady state (the block's nodes are at rest);
+#  - mu0 = 0.6: at mu0 = 1 the block does not reach a steady state within 80 ms;
+#  - 60 ms instead of 10 ms, so that the block slides.
 # How long it runs: about 7 s on one core.
 scene:
   title: Rubber block sliding on a flat road
@@ -17,7 +24,7 @@ scene:
     C10: 0.5e6
     bulk_modulus: 50.0e6
   element: {formulation: fbar}
-  damping: {mass_proportional: 3000.0}
+  damping: {mass_proportional: 6000.0}
   constraints:
     top_plate: {nodes: top, type: rigid_plate, force: [0, 0, -120.0], fixed: [x, y], amplitude: {type: smooth_step, start: 0.0, end: 0.002}}
   rigid_surfaces:
@@ -29,7 +36,7 @@ scene:
     area: pcam
     pcam_alpha: 20.0
     friction:
-      mu0: 1.0
+      mu0: 0.6
       p_ref: 0.3e6
       k: 0.1
       p_floor: 1.0e3
