@@ -89,6 +89,8 @@ CvodeIntegrator::CvodeIntegrator(MPI_Comm comm, int64_t n_local, const CvodeOpti
                 SUNSparseMatrix_IndexPointers(A_));
       std::copy(pattern_->col.begin(), pattern_->col.end(), SUNSparseMatrix_IndexValues(A_));
       LS_ = SUNLinSol_KLU(y_, A_, ctx_);
+      // AMD (0): the pattern is structurally symmetric; SUNDIALS' default COLAMD fills more
+      if (LS_ != nullptr) check(SUNLinSol_KLUSetOrdering(LS_, 0), "SUNLinSol_KLUSetOrdering");
       break;
     }
     case LinearSolver::band: {

@@ -52,13 +52,12 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
   n_local_ = surface.n_local;
   if (n_owned_ < 1 || n_local_ < n_owned_)
     throw InputError("thermal: the surface needs 1 <= n_owned <= n_local nodes");
-  int ranks = 1;
-  MPI_Comm_size(comm_, &ranks);
+  MPI_Comm_size(comm_, &ranks_);
   const bool ghosts = n_local_ > n_owned_;
   if (ghosts && !ghost_update_)
     throw InputError("thermal: a surface with ghost nodes needs a ghost update");
   solver_ = parse_linear_solver(s_.linear_solver);
-  if (ranks > 1 || ghosts) solver_ = LinearSolver::spgmr;  // KLU and band need serial vectors
+  if (ranks_ > 1 || ghosts) solver_ = LinearSolver::spgmr;  // KLU and band need serial vectors
 
   L_ = build_surface_laplacian(n_local_, n_owned_, surface.x, surface.quads);
   pos_.resize(n_local_);
@@ -167,6 +166,13 @@ void SurfaceHeat::set_forcing(const double* q_into_body, const unsigned char* in
   // down to h = 1.5e-10 s at a 2e5 W/m^2 switch with rtol 1e-8, flag CV_ERR_FAILURE).
   // CVodeReInit restarts at order 1 from the new derivative, and also makes CVODE take a new
   // Jacobian (the contact flags change the top rows when h_c > 0).
+  // The decision is collective: every rank's CVODE must restart, or none (set_forcing is
+  // therefore called on all ranks of the communicator, as advance_to is).
+  if (ranks_ > 1) {
+    int mine = changed, any = 0;
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_LOR, comm_);
+    changed = any != 0;
+  }
   if (changed && s_.reinit_on_forcing_change) cvode_->reinit(cvode_->time(), cvode_->state());
 }
 

@@ -97,7 +97,8 @@ class SurfaceHeat : private OdeSystem {
   SurfaceHeat& operator=(const SurfaceHeat&) = delete;
 
   /// q_into_body: n_owned fluxes, W/m^2; in_contact: n_owned flags (nullptr: none in
-  /// contact). Holds until the next call.
+  /// contact). Holds until the next call. Collective (as are advance_to, set_temperature,
+  /// stats): call it on every rank of the communicator.
   void set_forcing(const double* q_into_body, const unsigned char* in_contact);
   /// Integrates to exactly t >= time() (stop time t).
   void advance_to(double t);
@@ -142,6 +143,7 @@ class SurfaceHeat : private OdeSystem {
   LinearSolver solver_ = LinearSolver::klu;
   MPI_Comm comm_;
   GhostUpdate ghost_update_;
+  int ranks_ = 1;
   int n_owned_ = 0, n_local_ = 0;
   int nT_ = 0;     ///< temperature unknowns per node
   int nloss_ = 0;  ///< loss accumulators per node (1 columns, 2 layer)

@@ -1,0 +1,105 @@
+// Thermal cost per coupling (thermal issue, benchmark): SurfaceHeat::advance_to over 1 ms of a
+// square surface of n x n nodes (0.5 mm spacing), 20 graded cells per column (the scene
+// defaults: depth 2 mm, grading 1.2, rtol 1e-6, atol 1e-8), under a rolling contact: a band
+// of 2e5 W/m^2 a quarter of the surface wide moves by one node every coupling interval of
+// 0.1 ms (10 syncs, each a set_forcing + advance_to). Run by solver (klu, band, spgmr) and n.
+// The band solver stores N (2 ml + mu + 1) doubles with ml = mu = 21 (n + 1): it is run on
+// small surfaces only (100 x 100 would need 10.7 GB).
+#include <benchmark/benchmark.h>
+#include <mpi.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "thermal/thermal.hpp"
+
+namespace {
+
+using grip::thermal::SurfaceHeat;
+using grip::thermal::SurfaceTopology;
+using grip::thermal::ThermalSettings;
+
+SurfaceTopology patch(int n, double h) {
+  SurfaceTopology s;
+  s.n_local = s.n_owned = n * n;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) s.x.insert(s.x.end(), {i * h, j * h, 0.0});
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = i + n * j;
+      s.quads.insert(s.quads.end(), {a, a + 1, a + 1 + n, a + n});
+    }
+  return s;
+}
+
+const char* solver_name(int64_t i) {
+  return i == 0 ? "klu" : i == 1 ? "band" : "spgmr";
+}
+
+void BM_ThermalAdvance1ms(benchmark::State& state) {
+  const char* solver = solver_name(state.range(0));
+  const int n = static_cast<int>(state.range(1));
+  const bool reinit = state.range(2) != 0;
+  ThermalSettings t;  // scene defaults
+  t.linear_solver = solver;
+  t.h_conv = 50;  // nodes out of contact lose heat to air
+  t.reinit_on_forcing_change = reinit;
+  const SurfaceTopology surface = patch(n, 0.5e-3);
+  std::vector<double> q(n * n);
+  std::vector<unsigned char> contact(n * n);
+  grip::thermal::CvodeStats st;
+  double construct = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const auto c0 = std::chrono::steady_clock::now();
+    SurfaceHeat heat(t, surface);
+    construct = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    state.ResumeTiming();
+    for (int k = 0; k < 10; ++k) {
+      for (int p = 0; p < n * n; ++p) {
+        const int i = p % n;
+        contact[p] = (i - k + n) % n < n / 4;
+        q[p] = contact[p] ? 2e5 : 0.0;
+      }
+      heat.set_forcing(q.data(), contact.data());
+      heat.advance_to(1e-4 * (k + 1));
+    }
+    st = heat.stats();
+    benchmark::DoNotOptimize(heat.surface_temperature());
+  }
+  state.counters["unknowns"] = n * n * (t.cells + 1);
+  state.counters["steps"] = st.steps;
+  state.counters["rhs"] = st.rhs_evals;
+  state.counters["jac"] = st.jac_evals;
+  state.counters["lin_setups"] = st.lin_setups;
+  state.counters["lin_iters"] = st.lin_iters;
+  state.counters["err_fails"] = st.err_test_fails;
+  state.counters["construct_s"] = construct;
+  state.SetLabel(std::string(solver) + (reinit ? "" : " no-reinit"));
+}
+// klu and band only on small surfaces: with every cell layer coupled laterally the Jacobian is
+// that of a 3-D n x n x 21 grid, whose LU fill makes one factorization cost ~0.5 s at n = 20
+// (klu) and N ml (ml + mu) flops (band); docs/thermal.md has the numbers.
+BENCHMARK(BM_ThermalAdvance1ms)
+    ->Args({0, 10, 1})
+    ->Args({0, 20, 1})
+    ->Args({1, 10, 1})
+    ->Args({2, 10, 1})
+    ->Args({2, 20, 1})
+    ->Args({2, 50, 1})
+    ->Args({2, 100, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+}  // namespace
+
+// MPI is initialised because SurfaceHeat asks the communicator for its size (1 rank here).
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  MPI_Finalize();
+  return 0;
+}
