@@ -89,6 +89,8 @@ BENCHMARK(BM_ThermalAdvance1ms)
     ->Args({2, 20, 1})
     ->Args({2, 50, 1})
     ->Args({2, 100, 1})
+    ->Args({2, 20, 0})
+    ->Args({2, 100, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

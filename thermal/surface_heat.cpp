@@ -161,11 +161,13 @@ void SurfaceHeat::set_forcing(const double* q_into_body, const unsigned char* in
     h_[n] = h;
   }
   // The right-hand side jumps at the sync time (y stays continuous, dy/dt does not). CVODE's
-  // Nordsieck history still holds the old derivative, so its predictor misses by h times the
-  // jump whatever the step: continuing, the error test fails repeatedly (measured: 7 failures
-  // down to h = 1.5e-10 s at a 2e5 W/m^2 switch with rtol 1e-8, flag CV_ERR_FAILURE).
-  // CVodeReInit restarts at order 1 from the new derivative, and also makes CVODE take a new
-  // Jacobian (the contact flags change the top rows when h_c > 0).
+  // Nordsieck history still holds the old derivative, so its predictor misses by ~h times the
+  // jump: continuing, the error test fails until the step is tiny. Measured on a rolling band
+  // of 2e5 W/m^2 (bench_thermal, 10 x 10): 168 steps and 46 error-test failures per ms against
+  // 130 and 10 with a restart; at rtol 1e-8 continuing fails outright (CV_ERR_FAILURE, h =
+  // 1.5e-10 s). CVodeReInit restarts at order 1 from the new derivative and makes CVODE take a
+  // new Jacobian (the contact flags change the top rows when h_c > 0). For small jumps
+  // (20 W/m^2) continuing is cheaper (25 against 31 steps): the option stays.
   // The decision is collective: every rank's CVODE must restart, or none (set_forcing is
   // therefore called on all ranks of the communicator, as advance_to is).
   if (ranks_ > 1) {

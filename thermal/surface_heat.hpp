@@ -63,7 +63,8 @@ struct ThermalSettings {
   double atol = 1e-8;                 ///< K (and J/m^2 for the loss accumulators)
   std::string linear_solver = "klu";  ///< klu | band | spgmr
   /// CVodeReInit at every set_forcing that changes the forcing (docs/thermal.md: continuing
-  /// with the old history through a jump of the right-hand side fails CVODE's error test).
+  /// with the old history through a jump of the right-hand side costs error-test failures,
+  /// and fails at tight tolerances).
   bool reinit_on_forcing_change = true;
 };
 

@@ -191,12 +191,16 @@ TEST(SurfaceHeat, LayerModelAgainstItsExactSolution) {
     std::vector<double> qn(heat.num_owned(), q);
     std::vector<unsigned char> contact(heat.num_owned(), 1);
     heat.set_forcing(qn.data(), contact.data());
+    double worst = 0;
     for (double time : {0.1 * tau, tau, 3 * tau}) {
       heat.advance_to(time);
       const double exact = t.T0 + q / H * (1 - std::exp(-time / tau));
-      for (int n = 0; n < heat.num_owned(); ++n)
+      for (int n = 0; n < heat.num_owned(); ++n) {
         EXPECT_NEAR(heat.surface_temperature()[n], exact, 1e-5) << solver << " t " << time;
+        worst = std::max(worst, std::abs(heat.surface_temperature()[n] - exact));
+      }
     }
+    std::printf("layer, %s: max error %.2e K\n", solver, worst);
     // energy: input = stored + bulk loss (J/m^2 per node), closure to 1e-6 of the input
     const double in = heat.heat_input(4), st = heat.stored_heat(4), bulk = heat.bulk_loss(4);
     EXPECT_NEAR(in, q * 3 * tau, 1e-12 * in);
@@ -219,7 +223,10 @@ TEST(SurfaceHeat, ConvectionAgainstExponentialDecay) {
   const double tau = t.rho * t.c * t.layer_thickness / t.h_conv;
   for (double time : {0.5 * tau, 2 * tau}) {
     heat.advance_to(time);
-    EXPECT_NEAR(heat.surface_temperature()[0], 280 + 50 * std::exp(-time / tau), 1e-5);
+    const double exact = 280 + 50 * std::exp(-time / tau);
+    EXPECT_NEAR(heat.surface_temperature()[0], exact, 1e-5);
+    std::printf("convection t = %.1f tau: error %.2e K\n", time / tau,
+                heat.surface_temperature()[0] - exact);
   }
   // the convection loss is the drop of stored heat (closure to 1e-6 of the loss)
   const auto e = heat.energy();
@@ -287,10 +294,14 @@ TEST(SurfaceHeat, SolversAgreeAndEnergyCloses) {
     for (double T : Ts.back()) Tmax = std::max(Tmax, T - 293.15);
     EXPECT_GT(Tmax, 1.0);  // the test heats the surface noticeably
   }
+  double d_band = 0, d_spgmr = 0;
   for (std::size_t n = 0; n < Ts[0].size(); ++n) {
     EXPECT_NEAR(Ts[1][n], Ts[0][n], 1e-4) << "band vs klu, node " << n;
     EXPECT_NEAR(Ts[2][n], Ts[0][n], 1e-4) << "spgmr vs klu, node " << n;
+    d_band = std::max(d_band, std::abs(Ts[1][n] - Ts[0][n]));
+    d_spgmr = std::max(d_spgmr, std::abs(Ts[2][n] - Ts[0][n]));
   }
+  std::printf("max |band - klu| = %.2e K, max |spgmr - klu| = %.2e K\n", d_band, d_spgmr);
 }
 
 }  // namespace
