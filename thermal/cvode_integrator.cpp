@@ -65,12 +65,13 @@ CvodeIntegrator::CvodeIntegrator(MPI_Comm comm, int64_t n_local, const CvodeOpti
   if (parallel_) {
     int64_t n_global = 0;
     MPI_Allreduce(&n_, &n_global, 1, MPI_INT64_T, MPI_SUM, comm_);
+    if (n_global == 0) throw InputError("CvodeIntegrator: no unknowns on any rank");
     y_ = N_VNew_Parallel(comm_, n_, n_global, ctx_);
   } else {
     y_ = N_VNew_Serial(n_, ctx_);
   }
   if (y_ == nullptr) throw NumericalFailure("CvodeIntegrator: N_Vector allocation failed");
-  std::copy(y0, y0 + n_, N_VGetArrayPointer(y_));
+  if (n_ > 0) std::copy(y0, y0 + n_, N_VGetArrayPointer(y_));
   ele_ = N_VClone(y_);
   ewt_ = N_VClone(y_);
 
@@ -156,7 +157,7 @@ void CvodeIntegrator::advance_to(double t) {
 }
 
 void CvodeIntegrator::reinit(double t, const double* y) {
-  if (y != N_VGetArrayPointer(y_)) std::copy(y, y + n_, N_VGetArrayPointer(y_));
+  if (n_ > 0 && y != N_VGetArrayPointer(y_)) std::copy(y, y + n_, N_VGetArrayPointer(y_));
   before_reinit_ = stats();
   t_ = t;
   check(CVodeReInit(cvode_, t, y_), "CVodeReInit");

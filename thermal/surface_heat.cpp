@@ -50,9 +50,11 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
   layer_ = s_.model == "layer";
   n_owned_ = surface.n_owned;
   n_local_ = surface.n_local;
-  if (n_owned_ < 1 || n_local_ < n_owned_)
-    throw InputError("thermal: the surface needs 1 <= n_owned <= n_local nodes");
   MPI_Comm_size(comm_, &ranks_);
+  // a rank may own no surface node (its part of the mesh has none): it still takes part in
+  // the collective CVODE calls with an empty local vector
+  if (n_owned_ < (ranks_ > 1 ? 0 : 1) || n_local_ < n_owned_)
+    throw InputError("thermal: the surface needs 0 <= n_owned <= n_local nodes (1 on one rank)");
   const bool ghosts = n_local_ > n_owned_;
   if (ghosts && !ghost_update_)
     throw InputError("thermal: a surface with ghost nodes needs a ghost update");
@@ -109,7 +111,10 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
   input_.assign(n_owned_, 0.0);
   E_initial_.assign(n_owned_, 0.0);
   Ts_.assign(n_owned_, s_.T0);
-  if (ghosts) scratch_.assign(static_cast<std::size_t>(n_local_) * nc_, 0.0);
+  // On more than one rank the ghost update is a collective exchange: every rank calls it at
+  // every evaluation, also a rank without ghosts (or without nodes), so that none waits.
+  exchange_ = ghosts || (ranks_ > 1 && ghost_update_);
+  if (exchange_) scratch_.assign(static_cast<std::size_t>(n_local_) * nc_, 0.0);
   cp_.assign(static_cast<std::size_t>(n_owned_) * nT_, 0.0);
   inv_den_.assign(static_cast<std::size_t>(n_owned_) * nT_, 0.0);
   loss_l_.assign(3 * static_cast<std::size_t>(n_owned_), 0.0);
@@ -188,11 +193,12 @@ void SurfaceHeat::advance_to(double t) {
 }
 
 void SurfaceHeat::set_temperature(const double* T_node) {
-  std::vector<double> y(cvode_->state(), cvode_->state() + cvode_->size());
+  // a new start of the bookkeeping: cells set, loss accumulators and input zeroed
+  std::vector<double> y(cvode_->size(), 0.0);
   for (int n = 0; n < n_owned_; ++n)
     for (int j = 0; j < nT_; ++j) y[pos_[n] * nc_ + j] = T_node[n];
   cvode_->reinit(cvode_->time(), y.data());
-  for (int n = 0; n < n_owned_; ++n) E_initial_[n] = stored_heat(n);
+  for (int n = 0; n < n_owned_; ++n) E_initial_[n] = stored_heat(n), input_[n] = 0;
   update_surface_temperature();
 }
 
@@ -238,7 +244,7 @@ void SurfaceHeat::update_surface_temperature() {
 }
 
 const double* SurfaceHeat::with_ghosts(const double* y) {
-  if (scratch_.empty()) return y;
+  if (!exchange_) return y;
   // with ghosts pos_ is the identity: the owned part of the node-major array is y itself
   std::copy(y, y + static_cast<std::size_t>(n_owned_) * nc_, scratch_.begin());
   ghost_update_(scratch_.data(), nc_);

@@ -33,7 +33,8 @@
 // (KLU and band need serial vectors): stats().solver tells which one ran. The lateral term
 // needs ghost temperatures: `ghost_update(values, ncomp)` is called once per right-hand side
 // (and Jacobian-vector product) with the node-major array of all local nodes, owned part
-// filled; it must fill the ghost part from the owners.
+// filled; it must fill the ghost part from the owners. On more than one rank it is called on
+// every rank that was given one, also where there are no ghosts, so it may be collective.
 #include <mpi.h>
 
 #include <functional>
@@ -82,9 +83,10 @@ using GhostUpdate = std::function<void(double* node_values_with_ghosts, int comp
 struct ThermalEnergy {
   double stored = 0;          ///< sum A_n E_n, E_n = sum_j rho c dz_j (T_j - T0)
   double stored_initial = 0;  ///< the same at the last set_temperature (0 from T0)
-  double input = 0;           ///< sum A_n int q_n dt
-  double convection = 0;      ///< sum A_n int h_c (T_s - T_air) dt
-  double bulk = 0;            ///< layer: sum A_n int H (T - T0) dt
+  // input and losses accumulate from construction or the last set_temperature
+  double input = 0;       ///< sum A_n int q_n dt
+  double convection = 0;  ///< sum A_n int h_c (T_s - T_air) dt
+  double bulk = 0;        ///< layer: sum A_n int H (T - T0) dt
   /// input - (stored - stored_initial) - convection - bulk
   double residual() const { return input - (stored - stored_initial) - convection - bulk; }
 };
@@ -103,8 +105,9 @@ class SurfaceHeat : private OdeSystem {
   void set_forcing(const double* q_into_body, const unsigned char* in_contact);
   /// Integrates to exactly t >= time() (stop time t).
   void advance_to(double t);
-  /// Sets every cell of node n to T_node[n] (n_owned values), restarts CVODE at time() and
-  /// records the stored heat as stored_initial (accumulated input and losses are kept).
+  /// Sets every cell of node n to T_node[n] (n_owned values) and restarts CVODE at time();
+  /// the energy bookkeeping starts again: stored_initial = the new stored heat, accumulated
+  /// input and losses zero.
   void set_temperature(const double* T_node);
 
   double time() const { return cvode_->time(); }
@@ -156,6 +159,7 @@ class SurfaceHeat : private OdeSystem {
   double s0_ = 1, s1_ = 0, sq_ = 0;    ///< T_s = s0 T_0 + s1 T_1 + sq F_{-1/2}
   std::vector<double> q_, h_;          ///< forcing per node: flux, convection coefficient
   std::vector<double> input_, E_initial_, Ts_;
+  bool exchange_ = false;             ///< call ghost_update_ at every evaluation
   std::vector<double> scratch_;       ///< node values with ghosts
   std::vector<double> cp_, inv_den_;  ///< Thomas factors of the column blocks
   std::vector<double> loss_l_;        ///< -gamma dloss/dT of the column blocks (3/node)

@@ -161,4 +161,39 @@ TEST(ThermalRanks, TwoRanksMatchOneRank) {
   EXPECT_NEAR(total[1], 0.0, 1e-6 * total[0]);
 }
 
+TEST(ThermalRanks, ARankWithoutSurfaceNodes) {
+  // Rank 0 owns the whole strip, rank 1 none of it (its part of a mesh has no slave face): the
+  // empty rank still joins every collective CVODE call; rank 0 matches the 1-rank spgmr run to
+  // the same bound as above (1e-4 K).
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const Part whole = make_part(0, 1);
+  std::vector<double> ref;
+  {
+    SurfaceHeat heat(settings("spgmr"), whole.surface, MPI_COMM_SELF);
+    for (int k = 0; k < 4; ++k) {
+      forcing(heat, whole, k);
+      heat.advance_to(2e-4 * (k + 1));
+    }
+    ref.assign(heat.surface_temperature(), heat.surface_temperature() + heat.num_owned());
+  }
+  const Part mine = rank == 0 ? whole : Part{};
+  long calls = 0;
+  auto ghost_update = [&](double*, int) { ++calls; };  // nothing to exchange
+  SurfaceHeat heat(settings("klu"), mine.surface, MPI_COMM_WORLD, ghost_update);
+  for (int k = 0; k < 4; ++k) {
+    forcing(heat, mine, k);
+    heat.advance_to(2e-4 * (k + 1));
+  }
+  const auto st = heat.stats();
+  EXPECT_EQ(heat.num_owned(), rank == 0 ? nx * ny : 0);
+  for (int n = 0; n < heat.num_owned(); ++n)
+    EXPECT_NEAR(heat.surface_temperature()[n], ref[n], 1e-4) << "node " << n;
+  long all[2] = {calls, st.steps}, other[2];
+  MPI_Allreduce(all, other, 2, MPI_LONG, MPI_MIN, MPI_COMM_WORLD);
+  EXPECT_EQ(other[1], st.steps);  // both ranks took the same steps
+  EXPECT_EQ(other[0], calls);     // and called the (possibly collective) exchange as often
+  EXPECT_GE(calls, st.rhs_evals);
+}
+
 }  // namespace

@@ -83,6 +83,14 @@ TEST(SurfaceHeat, SettingsErrorMessages) {
   t = ThermalSettings();
   t.linear_solver = "lapack";
   EXPECT_EQ(message(t), "thermal.cvode.linear_solver: expected klu, band or spgmr (got lapack)");
+  SurfaceTopology empty;  // no node on the only rank
+  try {
+    SurfaceHeat heat(ThermalSettings(), empty, MPI_COMM_SELF);
+    FAIL();
+  } catch (const grip::InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "thermal: the surface needs 0 <= n_owned <= n_local nodes (1 on one rank)");
+  }
   SurfaceTopology bad = s;
   bad.n_local = 5;  // a ghost node but no ghost update
   bad.x.insert(bad.x.end(), {0, 0, 1});
