@@ -72,6 +72,8 @@ class ContactPair {
   const std::vector<double>& pressure_nodal() const { return p_nodal_; }
   const std::vector<double>& area_pcam() const { return A_pcam_; }
   const std::vector<double>& area_nodal() const { return A_nodal_; }
+  /// the area that gives the pressure in mu (pcam or nodal, as the scene chose)
+  const std::vector<double>& area() const { return prm_.pcam ? A_pcam_ : A_nodal_; }
   const std::vector<double>& mu() const { return mu_; }
   const std::vector<double>& slip_rate() const { return slip_rate_; }
   const std::vector<int>& status() const { return status_; }  ///< 0 open, 1 stick, 2 slip

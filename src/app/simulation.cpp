@@ -8,6 +8,7 @@
 //   u(n+1) = u(n) + dt(n+1/2) v(n+1/2); ghosts updated.
 #include "app/simulation.hpp"
 
+#include <mpi.h>
 #include <unistd.h>
 
 #include <Teuchos_Time.hpp>
@@ -17,6 +18,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/thermal_coupling.hpp"
 #include "common/amplitude.hpp"
 #include "common/error.hpp"
 #include "contact/contact_pair.hpp"
@@ -187,6 +189,10 @@ class Simulation {
   std::unique_ptr<ContactPair> contact_;
   ContactTotals ctot_;
   std::vector<double> T_node_;
+  double T0_ = 0;
+  std::vector<std::array<int, 4>> slave_faces_global_;  ///< global node ids, for the thermal model
+  // thermal (built only when scene.thermal.enabled)
+  std::unique_ptr<ThermalCoupling> thermal_;
   double dt_prev_ = 0;
   // nodal fields over local (owned + ghost) nodes, [n][3]
   std::vector<double> u_, v_, v_prev_, f_, f_ext_, mass_, inv_mass_;
@@ -198,7 +204,7 @@ class Simulation {
   RunResult res_;
   std::chrono::steady_clock::time_point wall0_;
   Teuchos::Time t_elements_{"elements"}, t_exchange_{"exchange"}, t_update_{"update"},
-      t_output_{"output"}, t_contact_{"contact"};
+      t_output_{"output"}, t_contact_{"contact"}, t_thermal_{"thermal"};
 };
 
 void Simulation::assemble() {
@@ -337,9 +343,6 @@ void Simulation::assemble() {
     loads_.push_back(std::move(pl));
   }
   if (!loads_.empty()) f_ext_.assign(3 * size_t(n), 0.0);
-  if (scene_.at("thermal").at("enabled").get<bool>())
-    throw InputError(
-        "scene.thermal.enabled: the thermal model is not available in this version of grip yet");
   alpha_damp_ = scene_.at("damping").at("mass_proportional");
 
   // fixed mass scaling: raise the density of elements whose step is below the target
@@ -367,6 +370,15 @@ void Simulation::assemble() {
     pl.mass = m + pl.added_mass;
   }
   if (scene_.contains("contact")) assemble_contact();
+  if (scene_.at("thermal").at("enabled").get<bool>()) {
+    if (!contact_)
+      throw InputError(
+          "scene.thermal.enabled: the thermal model is heated by friction and needs a contact "
+          "block (scene.contact)");
+    thermal_ =
+        std::make_unique<ThermalCoupling>(scene_.at("thermal"), mesh_, slave_faces_global_, lm_,
+                                          *contact_, opt_.serial ? MPI_COMM_SELF : MPI_COMM_WORLD);
+  }
 }
 
 void Simulation::assemble_contact() {
@@ -406,7 +418,7 @@ void Simulation::assemble_contact() {
   // slave faces: the named surfaces, `sides` expanded where the mesh lacks it; each face once
   std::vector<std::array<int, 4>> faces;
   std::vector<int> elems;
-  std::map<std::array<int, 4>, int> seen;
+  std::map<std::array<int, 4>, int> seen, seen_global;
   for (const auto& name_j : c.at("slave")) {
     const std::string name = name_j;
     std::vector<std::string> parts = {name};
@@ -417,6 +429,11 @@ void Simulation::assemble_contact() {
         for (const auto& [k, v] : mesh_.surfaces) known += (known.empty() ? "" : ", ") + k;
         throw InputError(fmt::format("scene.contact.slave: unknown surface '{}' (the mesh has: {})",
                                      part, known));
+      }
+      for (const auto& gf : mesh_.surfaces.at(part).faces) {
+        std::array<int, 4> key = gf;
+        std::sort(key.begin(), key.end());
+        if (seen_global.emplace(key, 1).second) slave_faces_global_.push_back(gf);
       }
       const QuadSurface& q = lm_.surfaces.at(part);
       for (size_t f = 0; f < q.faces.size(); ++f) {
@@ -485,6 +502,7 @@ void Simulation::assemble_contact() {
     read_friction_table(f.string(), law);
   }
   T_node_.assign(lm_.num_local(), T0);
+  T0_ = T0;
   contact_ = std::make_unique<ContactPair>(std::move(faces), std::move(kf), lm_.x0.data(),
                                            mass_.data(), lm_.num_local(), lm_.num_owned, rs, prm,
                                            [this](double* a, int nc) { ex_->sum_to_owned(a, nc); });
@@ -586,9 +604,14 @@ void Simulation::write_frame(double t) {
     }
     CF = ex_->gather_nodes(cf.data(), kC, bc);
   }
+  // surface temperature: T_node_ of the owned nodes (thermal.initial_temperature off the surface)
+  std::vector<double> bt;
+  const double* TN = thermal_ ? ex_->gather_nodes(T_node_.data(), 1, bt) : nullptr;
   if (ex_->rank() == 0) {
     const int N = lm_.global_nodes;
-    std::vector<double> temp(N, contact_ ? T_node_[0] : 0.0);
+    std::vector<double> temp(N, contact_ ? T0_ : 0.0);
+    if (TN)
+      for (int i = 0; i < N; ++i) temp[i] = TN[i];
     std::vector<std::vector<double>> c(contact_ ? kC : 1, std::vector<double>(N, 0.0));
     if (contact_)
       for (int i = 0; i < N; ++i)
@@ -642,6 +665,7 @@ RunResult Simulation::run() {
     for (int d = 0; d < 3; ++d)
       res.columns.push_back(fmt::format("displacement_{}_{}", p.name, kXYZ[d]));
   }
+  if (thermal_) res.columns.push_back("heat_losses");
   if (opt_.write_files && root) {
     std::filesystem::create_directories(out_dir_);
     history_ = std::make_unique<HistoryWriter>(out_dir_ + "/history.csv", res.columns);
@@ -658,7 +682,7 @@ RunResult Simulation::run() {
   double E0 = 0;
   double& dt_prev = dt_prev_;
   double FD = 0;  // frictional dissipation
-  double next_hist = 0, next_field = 0;
+  double next_hist = 0, next_field = 0, next_sync = 0;
   bool warned_dt = false;
   double dt_min = 1e300, dt_max = 0;
   auto last_progress = wall0;
@@ -668,6 +692,14 @@ RunResult Simulation::run() {
     const bool hist = final || t_ >= next_hist - 1e-9 * h_int;
     const bool frame = final || t_ >= next_field - 1e-9 * f_int;
     compute_forces(hist);
+    if (thermal_ && (final || t_ >= next_sync - 1e-9 * thermal_->interval())) {
+      // the dissipation up to t(n) heats the surface over the interval just ended; the new
+      // temperatures enter mu from the next step on
+      t_thermal_.start();
+      thermal_->sync(t_, *contact_, T_node_.data());
+      t_thermal_.stop();
+      while (next_sync <= t_ + 1e-9 * thermal_->interval()) next_sync += thermal_->interval();
+    }
     if (elem_.inverted >= 0)
       fail(fmt::format("element {} inverted (J = {:.3g}) at step {}, t = {:.6g} s",
                        lm_.elem_gid[elem_.inverted], elem_.inverted_J, step_, t_));
@@ -837,12 +869,36 @@ RunResult Simulation::run() {
       // columns of physics the scene lacks (contact, thermal) are zero
       const double Ft = std::sqrt(sums[7] * sums[7] + sums[8] * sums[8] + sums[9] * sums[9]);
       const double mu_eff = sums[6] > 0 ? Ft / sums[6] : 0.0;
-      // without the thermal model the surface keeps thermal.initial_temperature
-      const double T_c = contact_ ? T_node_.empty() ? 0.0 : T_node_[0] : 0.0;
+      // surface temperatures: area-weighted mean over the nodes in contact, max over the
+      // slave surface (without the thermal model they stay thermal.initial_temperature)
+      double T_c = 0, T_max = 0, Q_body = 0, Q_road = 0;
+      if (contact_) {
+        double ts[2] = {0, 0}, tmax = -1e300;
+        const auto& sn = contact_->slave_nodes();
+        const auto& A = contact_->area();
+        const auto& st = contact_->status();
+        for (int s = 0; s < contact_->num_slave(); ++s) {
+          if (!contact_->owned(s)) continue;
+          const double T = T_node_[sn[s]];
+          tmax = std::max(tmax, T);
+          if (st[s] != 0) {
+            ts[0] += A[s] * T;
+            ts[1] += A[s];
+          }
+        }
+        ex_->sum(ts, 2);
+        ex_->max(&tmax, 1);
+        T_c = ts[1] > 0 ? ts[0] / ts[1] : T0_;
+        T_max = tmax > -1e300 ? tmax : T0_;
+      }
+      if (thermal_) {
+        Q_body = thermal_->totals().heat_into_body;
+        Q_road = thermal_->totals().heat_to_road;
+      }
       std::vector<double> row = {t_,     KE,       IE,      W_n,     FD,           D_n,
                                  Ec,     err,      sums[6], sums[7], sums[8],      sums[9],
-                                 mu_eff, sums[10], cmax[0], T_c,     T_c,          0.0,
-                                 0.0,    e[2],     e[1],    dt_next, double(step_)};
+                                 mu_eff, sums[10], cmax[0], T_c,     T_max,        Q_body,
+                                 Q_road, e[2],     e[1],    dt_next, double(step_)};
       for (auto& m : motions_) {
         double R[3] = {m.reaction[0], m.reaction[1], m.reaction[2]};
         ex_->sum(R, 3);
@@ -852,6 +908,7 @@ RunResult Simulation::run() {
         row.insert(row.end(), p.reaction, p.reaction + 3);
         row.insert(row.end(), p.u, p.u + 3);
       }
+      if (thermal_) row.push_back(thermal_->totals().losses);
       res.history.push_back(row);
       if (history_) history_->write_row(row);
       while (next_hist <= t_ + 1e-9 * h_int) next_hist += h_int;
@@ -912,6 +969,10 @@ void Simulation::finish_result() {
                  {"update_s", t_update_.totalElapsedTime()},
                  {"output_s", t_output_.totalElapsedTime()},
                  {"contact_s", t_contact_.totalElapsedTime()}};
+  if (thermal_) {
+    res_.timers["thermal_s"] = t_thermal_.totalElapsedTime();
+    res_.thermal = thermal_->stats();
+  }
 }
 
 Json summary_of(const RunResult& r, const Json& scene, const std::string& status) {
@@ -927,6 +988,7 @@ Json summary_of(const RunResult& r, const Json& scene, const std::string& status
   s["max_energy_error"] = r.max_energy_error;
   s["added_mass_kg"] = r.added_mass;
   s["timers"] = r.timers;
+  if (!r.thermal.empty()) s["thermal"] = r.thermal;
   Json fin = Json::object();
   if (!r.history.empty())
     for (size_t i = 0; i < r.columns.size(); ++i) fin[r.columns[i]] = r.history.back()[i];

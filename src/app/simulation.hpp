@@ -30,6 +30,7 @@ struct RunResult {
   double added_mass = 0.0;
   int ranks = 1;
   Json timers = Json::object();
+  Json thermal = Json::object();  ///< CVODE statistics and energy closure (thermal scenes)
 
   /// Value of a column in the last row (throws if the column does not exist).
   double final_value(const std::string& column) const;

@@ -206,8 +206,8 @@ SchemaNode contact_schema() {
 
 SchemaNode thermal_schema() {
   SchemaNode t = map_node(
-      "Surface heat equation on the slave nodes, integrated with CVODE. (Validated; "
-      "`enabled: true` arrives with the thermal issue and is an input error until then.)");
+      "Surface heat equation on the contact's slave nodes, integrated with CVODE and heated "
+      "by the frictional power (needs a `contact` block; docs/thermal.md).");
   t.add("enabled", bool_node("Build and run the thermal model.", false));
   t.add("model", enum_node("`columns`: 1-D conduction column per node; `layer`: one lumped layer.",
                            {"columns", "layer"}, "columns"));

@@ -617,22 +617,13 @@ TEST(Assemble, LinearElasticNeedsEAndNu) {
       "scene.material.nu: required for model linear_elastic");
 }
 
-// Physics that this version of grip does not build yet is refused with the key that asks for
-// it. (These two expectations go when contact and the thermal model land.)
-TEST(Assemble, PhysicsNotAvailableYet) {
+// The thermal model is heated by friction: asking for it without a contact block is an input
+// error naming the key.
+TEST(Assemble, ThermalNeedsContact) {
   const std::string base = "    base: {nodes: bottom, type: displacement, component: all}\n";
-  const std::string contact = run_error(
-      "contact.yaml",
-      small_scene("", "", base,
-                  "  rigid_surfaces:\n    road: {type: plane}\n  contact: {master: road}\n"));
-  if (contact != "<no error>")
-    EXPECT_EQ(contact, "scene.contact: contact is not available in this version of grip yet");
-  const std::string thermal =
-      run_error("thermal.yaml", small_scene("", "", base, "  thermal: {enabled: true}\n"));
-  if (thermal != "<no error>")
-    EXPECT_EQ(thermal,
-              "scene.thermal.enabled: the thermal model is not available in this version of grip "
-              "yet");
+  EXPECT_EQ(run_error("thermal.yaml", small_scene("", "", base, "  thermal: {enabled: true}\n")),
+            "scene.thermal.enabled: the thermal model is heated by friction and needs a contact "
+            "block (scene.contact)");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,0 +1,89 @@
+#pragma once
+// ThermalCoupling: the staggered coupling of the surface heat equation (thermal/SurfaceHeat,
+// CVODE) to the explicit mechanics and its friction (DESIGN 1.6, docs/thermal.md).
+//
+// Every coupling interval the mechanics hands over, per owned slave node n, the frictional
+// energy dissipated since the last sync, dE_n (J); the mean power of the interval P_n = dE_n / dt
+// enters the rubber as q_n = beta P_n / A_n (W/m^2) and (1 - beta) P_n goes to the road. CVODE
+// then advances to the same time with q_n held constant (stop time = sync time, so it never
+// steps across a change of the forcing), and the new surface temperatures feed mu(p, v, T) of
+// the next interval (a lag of one interval: docs/thermal.md measures its error).
+//
+// A_n is the thermal surface's lumped nodal area (reference configuration): the same at every
+// sync, so that the heat stored in a column keeps its weight and the energy closes, with
+// dissipation = stored heat + heat to road + losses to CVODE's tolerance. For a node inside
+// the contact patch it equals the nodal and PCAM areas of the undeformed flat face.
+//
+// MPI: the thermal nodes are the slave nodes this rank owns, plus ghost copies of the slave
+// nodes of every slave quad that touches them (built from the global mesh, which every rank
+// holds during assembly); ghosts are refreshed with MPI_Alltoallv once per CVODE right-hand
+// side.
+#include <mpi.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "input/json_tree.hpp"
+#include "mesh/mesh.hpp"
+#include "parallel/partition.hpp"
+#include "thermal/surface_heat.hpp"
+
+namespace grip {
+
+class ContactPair;
+
+/// Totals over all ranks (J, K), as of the last sync.
+struct ThermalTotals {
+  double dissipation = 0;     ///< frictional energy handed to the thermal model
+  double heat_into_body = 0;  ///< heat stored in the rubber (stored - initial)
+  double heat_to_road = 0;
+  double losses = 0;  ///< convection to air + conduction to the bulk (layer)
+  double input = 0;   ///< beta * dissipation as integrated by CVODE
+};
+
+class ThermalCoupling {
+ public:
+  /// thermal: the resolved scene.thermal; slave_faces: the global slave quads (global node ids);
+  /// comm: MPI_COMM_SELF for a serial run inside an MPI job, else the world communicator.
+  ThermalCoupling(const Json& thermal, const Mesh& mesh,
+                  const std::vector<std::array<int, 4>>& slave_faces, const LocalMesh& lm,
+                  const ContactPair& contact, MPI_Comm comm);
+  ~ThermalCoupling();
+  ThermalCoupling(const ThermalCoupling&) = delete;
+  ThermalCoupling& operator=(const ThermalCoupling&) = delete;
+
+  double interval() const { return interval_; }
+  double beta() const { return beta_; }
+  /// Hands the dissipation since the last sync to CVODE, advances it to t and writes the new
+  /// surface temperatures into T_node (local mesh nodes; owned slave nodes are set).
+  void sync(double t, const ContactPair& contact, double* T_node);
+  const ThermalTotals& totals() const { return totals_; }
+  /// CVODE statistics, the solver used, the energy closure and the wall time.
+  Json stats() const;
+  double wall_time() const { return wall_; }
+
+ private:
+  void ghost_update(double* values, int ncomp);
+
+  MPI_Comm comm_;
+  double interval_ = 0, beta_ = 0;
+  int n_owned_ = 0;
+  std::vector<int> slave_of_;   ///< thermal node (owned) -> contact slave index
+  std::vector<int> mesh_node_;  ///< thermal node (owned) -> local mesh node
+  std::vector<double> last_E_, q_;
+  std::vector<unsigned char> contact_flag_;
+  double t_last_ = 0;
+  // ghost exchange: per rank, thermal indices to send / ghost slots to receive
+  std::vector<int> send_idx_, recv_idx_, send_cnt_, send_off_, recv_cnt_, recv_off_;
+  std::vector<int> sc_, so_, rc_, ro_;  ///< scaled by ncomp
+  std::vector<double> send_buf_, recv_buf_;
+  std::unique_ptr<thermal::SurfaceHeat> heat_;
+  ThermalTotals totals_;
+  double stored_initial_ = 0;
+  double wall_ = 0;
+  long syncs_ = 0;
+};
+
+}  // namespace grip

@@ -1,0 +1,80 @@
+// Requirement (issue 4 point 8): a coupled thermal run on 2 ranks gives the 1-rank history
+// within the CVODE tolerance. Scene: a thin block (8 x 8 x 1 hex8) pressed onto a rotating drum,
+// so that the contact pressure, the frictional flux and the surface temperature vary across the
+// bottom (293.2 ... 300.7 K) and lateral conduction crosses the partition; mu depends on T
+// (wlf_savkoor), so the temperatures also feed back into the mechanics.
+//
+// The 1-rank reference runs inside the MPI job on a serial communicator with the default
+// solver (klu); on 2 ranks the thermal vector is N_Vector_Parallel and the solver spgmr. The
+// two integrations differ by their CVODE errors, each held per step to about
+// rtol |T| + atol = 1e-6 x 300 K = 3e-4 K; for this dissipative (heat) problem the global error
+// stays of the order of the local one, so the bound is 5 local tolerances, 1.5e-3 K, on every
+// temperature of every history row (measured: 4e-4 K). The mechanics is bitwise the same on
+// 1 and 2 ranks (tests/mpi/test_ranks_match.cpp); here it sees the slightly different
+// temperatures through mu: |dmu/dT| is about 0.03 1/K here (mu falls from 0.28 to 0.16 over
+// 4.7 K), so the temperature bound allows 0.03 x 1.5e-3 = 5e-5 in mu; held to 2e-4 absolute
+// to leave room for the mechanics' response to it (measured: 5e-5).
+#include <gtest/gtest.h>
+
+#include <Tpetra_Core.hpp>
+#include <cmath>
+
+#include "app/simulation.hpp"
+
+namespace {
+
+grip::Json drum_scene() {
+  return grip::Json::parse(R"({
+    "mesh": {"size": [0.02, 0.02, 0.001], "cells": [8, 8, 1]},
+    "material": {"model": "linear_elastic", "E": 3.0e7, "nu": 0.0, "density": 1100.0},
+    "damping": {"mass_proportional": 5000.0},
+    "constraints": {"top_plate": {"nodes": "top", "type": "rigid_plate", "force": [0, 0, -120.0],
+        "fixed": ["x", "y"], "amplitude": {"type": "smooth_step", "start": 0.0, "end": 0.001}}},
+    "rigid_surfaces": {"drum": {"type": "cylinder", "point": [0.01, 0, -0.1], "axis": [0, 1, 0],
+        "radius": 0.1, "angular_velocity": 5.0,
+        "amplitude": {"type": "smooth_step", "start": 0.001, "end": 0.0015}}},
+    "contact": {"slave": ["bottom"], "master": "drum",
+        "friction": {"mu0": 0.5, "k": 0.1, "p_ref": 0.3e6,
+            "rate_temperature": {"model": "wlf_savkoor", "f_min": 0.3, "h": 1.0, "v_m": 5.0,
+                                 "C1": 8.86, "C2": 101.6, "T_ref": 293.15}}},
+    "thermal": {"enabled": true, "convection": 50.0},
+    "time": {"end": 0.01},
+    "output": {"history_interval": 1.0e-4}
+  })");
+}
+
+TEST(ThermalRanks, CoupledHistoryEqualsOneRankWithinTheCvodeTolerance) {
+  const grip::Json scene = grip::resolve_scene(drum_scene());
+  grip::RunOptions serial;
+  serial.write_files = false;
+  serial.serial = true;
+  const grip::RunResult one = grip::run_scene(scene, serial);
+  grip::RunOptions dist;
+  dist.write_files = false;
+  const grip::RunResult two = grip::run_scene(scene, dist);
+  ASSERT_EQ(two.ranks, 2);
+  EXPECT_EQ(one.thermal.at("linear_solver").get<std::string>(), "klu");
+  EXPECT_EQ(two.thermal.at("linear_solver").get<std::string>(), "spgmr");
+  ASSERT_EQ(one.history.size(), two.history.size());
+  double worst_T = 0, worst_mu = 0;
+  for (const char* col : {"mean_contact_temperature", "max_surface_temperature"}) {
+    const int c = one.column(col);
+    for (size_t r = 0; r < one.history.size(); ++r)
+      worst_T = std::max(worst_T, std::abs(one.history[r][c] - two.history[r][c]));
+  }
+  const int m = one.column("mu_eff");
+  for (size_t r = 0; r < one.history.size(); ++r)
+    worst_mu = std::max(worst_mu, std::abs(one.history[r][m] - two.history[r][m]));
+  if (Tpetra::getDefaultComm()->getRank() == 0)
+    std::printf("1 rank (klu) vs 2 ranks (spgmr): temperatures %.2e K, mu_eff %.2e\n", worst_T,
+                worst_mu);
+  EXPECT_LT(worst_T, 1.5e-3);
+  EXPECT_LT(worst_mu, 2e-4);
+  // not vacuous: the surface heats non-uniformly by several kelvin
+  EXPECT_GT(
+      one.final_value("max_surface_temperature") - one.final_value("mean_contact_temperature"),
+      1.0);
+  EXPECT_GT(one.final_value("mean_contact_temperature") - 293.15, 3.0);
+}
+
+}  // namespace
