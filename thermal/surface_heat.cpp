@@ -149,9 +149,8 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
   opt.rtol = s_.rtol;
   opt.atol = s_.atol;
   opt.solver = solver_;
-  OdeSystem& system = *this;  // private base: converted here, inside the class
   cvode_ = std::make_unique<CvodeIntegrator>(
-      comm_, N, opt, system, solver_ == LinearSolver::spgmr ? nullptr : &pattern_, 0.0, y0.data());
+      comm_, N, opt, *this, solver_ == LinearSolver::spgmr ? nullptr : &pattern_, 0.0, y0.data());
   update_surface_temperature();
 }
 

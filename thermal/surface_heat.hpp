@@ -91,7 +91,7 @@ struct ThermalEnergy {
   double residual() const { return input - (stored - stored_initial) - convection - bulk; }
 };
 
-class SurfaceHeat : private OdeSystem {
+class SurfaceHeat : public OdeSystem {
  public:
   SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology& surface,
               MPI_Comm comm = MPI_COMM_WORLD, GhostUpdate ghost_update = {});
@@ -129,12 +129,17 @@ class SurfaceHeat : private OdeSystem {
   /// band: the half bandwidth of the Jacobian (unknowns), after the RCM node order
   int bandwidth() const { return cvode_->bandwidth_upper(); }
 
- private:
+  // The OdeSystem that CVODE calls, on this rank's unknowns (node-major, num_unknowns()):
+  // public so that the tests can check the Jacobian and the preconditioner directly.
+  int64_t num_unknowns() const { return cvode_->size(); }
+  const CsrPattern& jacobian_pattern() const { return pattern_; }  ///< klu and band only
   void rhs(double t, const double* y, double* ydot) override;
   void jacobian_values(double t, const double* y, double* values) override;
   void jacobian_times(const double* v, double* Jv) override;
   void preconditioner_setup(double gamma) override;
   void preconditioner_solve(const double* r, double* z) override;
+
+ private:
   template <bool Affine>
   void apply(const double* y, double* ydot);
   template <class Emit>

@@ -312,4 +312,52 @@ TEST(SurfaceHeat, SolversAgreeAndEnergyCloses) {
   std::printf("max |band - klu| = %.2e K, max |spgmr - klu| = %.2e K\n", d_band, d_spgmr);
 }
 
+TEST(SurfaceHeat, JacobianAndPreconditionerAreExact) {
+  // The model is linear in the unknowns, so for any y and v (tolerances: round-off of sums of
+  // ~30 terms of size |J| |v|, 1e-12 relative to that scale):
+  //   rhs(y + v) - rhs(y) = J v (jacobian_times)  = CSR values applied to v  (klu pattern),
+  // and the preconditioner solve inverts I - gamma J_nn exactly, J_nn = the node's own column
+  // block of the CSR Jacobian.
+  for (const char* model : {"columns", "layer"}) {
+    ThermalSettings t = mixed_settings("klu");
+    t.model = model;
+    t.bulk_conductance = 3000;
+    const int nx = 5, ny = 4;
+    SurfaceHeat heat(t, patch(nx, ny, 0.5e-3));
+    mixed_forcing(heat, nx, 1);  // half the nodes with convection, the others with flux
+    const int64_t N = heat.num_unknowns();
+    const int nc = static_cast<int>(N / heat.num_owned());
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> U(-1, 1);
+    std::vector<double> y(N), v(N), y_v(N), f0(N), f1(N), Jv(N), Jcsr(N, 0.0);
+    for (int64_t i = 0; i < N; ++i) y[i] = 300 + 10 * U(rng), v[i] = U(rng), y_v[i] = y[i] + v[i];
+    heat.rhs(0, y.data(), f0.data());
+    heat.rhs(0, y_v.data(), f1.data());
+    heat.jacobian_times(v.data(), Jv.data());
+    const grip::thermal::CsrPattern& P = heat.jacobian_pattern();
+    std::vector<double> J(P.row_ptr.back());
+    heat.jacobian_values(0, y.data(), J.data());
+    double scale = 0;
+    for (double a : J) scale = std::max(scale, std::abs(a));
+    for (int64_t i = 0; i < N; ++i)
+      for (int64_t p = P.row_ptr[i]; p < P.row_ptr[i + 1]; ++p) Jcsr[i] += J[p] * v[P.col[p]];
+    for (int64_t i = 0; i < N; ++i) {
+      EXPECT_NEAR(f1[i] - f0[i], Jv[i], 1e-12 * scale * 300) << model << " row " << i;
+      EXPECT_NEAR(Jcsr[i], Jv[i], 1e-12 * scale) << model << " row " << i;
+    }
+    // preconditioner: r = (I - gamma J_nn) x, then psolve(r) must give x back
+    const double gamma = 1e-4;
+    std::vector<double> x(N), r(N), z(N);
+    for (int64_t i = 0; i < N; ++i) x[i] = U(rng);
+    for (int64_t i = 0; i < N; ++i) {
+      r[i] = x[i];
+      for (int64_t p = P.row_ptr[i]; p < P.row_ptr[i + 1]; ++p)
+        if (P.col[p] / nc == i / nc) r[i] -= gamma * J[p] * x[P.col[p]];  // same node
+    }
+    heat.preconditioner_setup(gamma);
+    heat.preconditioner_solve(r.data(), z.data());
+    for (int64_t i = 0; i < N; ++i) EXPECT_NEAR(z[i], x[i], 1e-12 * gamma * scale) << model;
+  }
+}
+
 }  // namespace
