@@ -41,10 +41,12 @@ void BM_ThermalAdvance1ms(benchmark::State& state) {
   const char* solver = solver_name(state.range(0));
   const int n = static_cast<int>(state.range(1));
   const bool reinit = state.range(2) != 0;
-  ThermalSettings t;  // scene defaults
+  const bool lateral = state.range(3) != 0;  // klu/band: lateral couplings in the Newton matrix
+  ThermalSettings t;                         // scene defaults
   t.linear_solver = solver;
   t.h_conv = 50;  // nodes out of contact lose heat to air
   t.reinit_on_forcing_change = reinit;
+  t.lateral_jacobian = lateral;
   const SurfaceTopology surface = patch(n, 0.5e-3);
   std::vector<double> q(n * n);
   std::vector<unsigned char> contact(n * n);
@@ -76,21 +78,31 @@ void BM_ThermalAdvance1ms(benchmark::State& state) {
   state.counters["lin_iters"] = st.lin_iters;
   state.counters["err_fails"] = st.err_test_fails;
   state.counters["construct_s"] = construct;
-  state.SetLabel(std::string(solver) + (reinit ? "" : " no-reinit"));
+  state.SetLabel(std::string(solver) + (reinit ? "" : " no-reinit") +
+                 (lateral ? " lateral-jacobian" : ""));
 }
-// klu and band only on small surfaces: with every cell layer coupled laterally the Jacobian is
-// that of a 3-D n x n x 21 grid, whose LU fill makes one factorization cost ~0.5 s at n = 20
-// (klu) and N ml (ml + mu) flops (band); docs/thermal.md has the numbers.
+// klu and band with the exact Jacobian (lateral couplings, last argument 1) only on small
+// surfaces: the Jacobian is then that of a 3-D n x n x 21 grid, whose LU fill makes one
+// factorization cost ~0.5 s at n = 20 (klu) and N ml (ml + mu) flops (band). With the default
+// column-block Newton matrix (0) both are O(N) and run up to 100 x 100.
 BENCHMARK(BM_ThermalAdvance1ms)
-    ->Args({0, 10, 1})
-    ->Args({0, 20, 1})
-    ->Args({1, 10, 1})
-    ->Args({2, 10, 1})
-    ->Args({2, 20, 1})
-    ->Args({2, 50, 1})
-    ->Args({2, 100, 1})
-    ->Args({2, 20, 0})
-    ->Args({2, 100, 0})
+    ->Args({0, 10, 1, 1})
+    ->Args({0, 20, 1, 1})
+    ->Args({1, 10, 1, 1})
+    ->Args({0, 10, 1, 0})
+    ->Args({0, 20, 1, 0})
+    ->Args({0, 50, 1, 0})
+    ->Args({0, 100, 1, 0})
+    ->Args({1, 10, 1, 0})
+    ->Args({1, 20, 1, 0})
+    ->Args({1, 50, 1, 0})
+    ->Args({1, 100, 1, 0})
+    ->Args({2, 10, 1, 0})
+    ->Args({2, 20, 1, 0})
+    ->Args({2, 50, 1, 0})
+    ->Args({2, 100, 1, 0})
+    ->Args({2, 20, 0, 0})
+    ->Args({2, 100, 0, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

@@ -315,6 +315,7 @@ void SurfaceHeat::for_each_jacobian_entry(Emit&& emit) const {
     }
     if (layer_) emit(b + nT - 1, b + nT - 1, -cinv_[nT - 1] * H_);
     for (int p = L_.row_ptr[n]; p < L_.row_ptr[n + 1]; ++p) {
+      if (!s_.lateral_jacobian && L_.col[p] != n) continue;  // column-block Newton matrix
       const int64_t bm = static_cast<int64_t>(pos_[L_.col[p]]) * nc_;
       for (int j = 0; j < nT; ++j) emit(b + j, bm + j, -kappa_ * L_.value[p]);
     }

@@ -67,6 +67,13 @@ struct ThermalSettings {
   /// with the old history through a jump of the right-hand side costs error-test failures,
   /// and fails at tight tolerances).
   bool reinit_on_forcing_change = true;
+  /// klu/band: put the lateral couplings between nodes into the Newton matrix (exact Newton).
+  /// Off (default), the matrix is the column-block part of the Jacobian, the same blocks the
+  /// spgmr preconditioner uses: a modified Newton iteration whose contraction factor is the
+  /// neglected gamma kappa |L_nm| (about gamma kappa / dx^2 < 1e-3 for CVODE steps below
+  /// 1e-4 s on 0.1 mm faces), at O(n) factorisation cost instead of the fill-in of a 3-D grid
+  /// (docs/thermal.md measures both).
+  bool lateral_jacobian = false;
 };
 
 /// The slave surface as the thermal model sees it: local nodes (owned first, then ghosts),

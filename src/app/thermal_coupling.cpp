@@ -31,6 +31,7 @@ thermal::ThermalSettings settings_from(const Json& th) {
   s.rtol = th.at("cvode").at("rtol");
   s.atol = th.at("cvode").at("atol");
   s.linear_solver = th.at("cvode").at("linear_solver").get<std::string>();
+  s.lateral_jacobian = th.at("cvode").at("lateral_jacobian");
   return s;
 }
 

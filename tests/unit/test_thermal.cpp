@@ -322,6 +322,7 @@ TEST(SurfaceHeat, JacobianAndPreconditionerAreExact) {
     ThermalSettings t = mixed_settings("klu");
     t.model = model;
     t.bulk_conductance = 3000;
+    t.lateral_jacobian = true;  // the exact Jacobian (the default leaves out lateral couplings)
     const int nx = 5, ny = 4;
     SurfaceHeat heat(t, patch(nx, ny, 0.5e-3));
     mixed_forcing(heat, nx, 1);  // half the nodes with convection, the others with flux
