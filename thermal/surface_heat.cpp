@@ -108,6 +108,7 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
 
   q_.assign(n_owned_, 0.0);
   h_.assign(n_owned_, s_.h_conv);  // no node in contact until set_forcing says so
+  Ta_.assign(n_owned_, s_.T_air);
   input_.assign(n_owned_, 0.0);
   E_initial_.assign(n_owned_, 0.0);
   Ts_.assign(n_owned_, s_.T0);
@@ -159,8 +160,10 @@ SurfaceHeat::~SurfaceHeat() = default;
 void SurfaceHeat::set_forcing(const double* q_into_body, const unsigned char* in_contact) {
   bool changed = false;
   for (int n = 0; n < n_owned_; ++n) {
-    const double h = (in_contact != nullptr && in_contact[n]) ? 0.0 : s_.h_conv;
-    changed = changed || q_[n] != q_into_body[n] || h_[n] != h;
+    const double h = (in_contact != nullptr && in_contact[n]) ? s_.h_road : s_.h_conv;
+    const double Ta = (in_contact != nullptr && in_contact[n]) ? s_.T_road : s_.T_air;
+    changed = changed || q_[n] != q_into_body[n] || h_[n] != h || Ta_[n] != Ta;
+    Ta_[n] = Ta;
     q_[n] = q_into_body[n];
     h_[n] = h;
   }
@@ -238,7 +241,7 @@ void SurfaceHeat::update_surface_temperature() {
   for (int n = 0; n < n_owned_; ++n) {
     const double* T = y + pos_[n] * nc_;
     const double T1 = nT_ > 1 ? T[1] : 0.0, h = h_[n];
-    Ts_[n] = (s0_ * T[0] + s1_ * T1 + sq_ * (q_[n] + h * s_.T_air)) / (1 + sq_ * h);
+    Ts_[n] = (s0_ * T[0] + s1_ * T1 + sq_ * (q_[n] + h * Ta_[n])) / (1 + sq_ * h);
   }
 }
 
@@ -255,7 +258,7 @@ const double* SurfaceHeat::with_ghosts(const double* y) {
 template <bool Affine>
 void SurfaceHeat::apply(const double* y, double* ydot) {
   const double* src = with_ghosts(y);
-  const double T_air = Affine ? s_.T_air : 0.0, T_bulk = Affine ? s_.T0 : 0.0;
+  const double T_bulk = Affine ? s_.T0 : 0.0;
   const int nT = nT_, nc = nc_;
   const double* cinv = cinv_.data();
   const double* G = G_.data();
@@ -268,6 +271,7 @@ void SurfaceHeat::apply(const double* y, double* ydot) {
     const double* T = y + base;
     double* f = ydot + base;
     const double q = Affine ? q_[n] : 0.0, h = h_[n];
+    const double T_air = Affine ? Ta_[n] : 0.0;  // air, or the road where the node is in contact
     const double T1 = nT > 1 ? T[1] : 0.0;
     const double Ts = (s0_ * T[0] + s1_ * T1 + sq_ * (q + h * T_air)) / (1 + sq_ * h);
     double F_in = q + h * (T_air - Ts);

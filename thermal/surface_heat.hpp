@@ -6,7 +6,9 @@
 // lumped layer) and the accumulated losses (convection; bulk for `layer`), all integrated by
 // CVODE. In (piecewise constant between syncs, set with set_forcing): q_n, the heat flux into
 // the body in W/m^2 (already multiplied by the partition beta), and the contact flag (nodes out
-// of contact lose h_c (T_s - T_air) to air). advance_to(t) integrates the interval
+// of contact lose h_c (T_s - T_air) to air, nodes in contact h_road (T_s - T_road) to the road
+// by contact conduction, on top of the partitioned flash heat). advance_to(t) integrates the
+// interval
 // [time(), t] with that forcing and stops exactly at t. Out: the surface temperature T_s of
 // every owned node, and the energy per unit area (stored, input, losses) which, weighted by
 // node_surface_area(), closes to CVODE's tolerance: input = stored - stored(0) + losses.
@@ -48,17 +50,19 @@
 namespace grip::thermal {
 
 struct ThermalSettings {
-  std::string model = "columns";     ///< columns | layer
-  double k = 0.25;                   ///< conductivity, W/m/K
-  double rho = 1100.0;               ///< density, kg/m^3
-  double c = 1900.0;                 ///< specific heat, J/kg/K
-  double T0 = 293.15;                ///< initial (and layer bulk) temperature, K
-  double T_air = 293.15;             ///< K
-  double h_conv = 0.0;               ///< convection to air at nodes out of contact, W/m^2/K
-  int cells = 20;                    ///< columns: cells per column
-  double depth = 0.002;              ///< columns: depth D, m
-  double grading = 1.2;              ///< columns: dz_{j+1} / dz_j >= 1 (finest at the surface)
-  double layer_thickness = 1e-4;     ///< layer: h, m
+  std::string model = "columns";  ///< columns | layer
+  double k = 0.25;                ///< conductivity, W/m/K
+  double rho = 1100.0;            ///< density, kg/m^3
+  double c = 1900.0;              ///< specific heat, J/kg/K
+  double T0 = 293.15;             ///< initial (and layer bulk) temperature, K
+  double T_air = 293.15;          ///< K
+  double h_conv = 0.0;            ///< convection to air at nodes out of contact, W/m^2/K
+  double T_road = 293.15;         ///< K
+  double h_road = 0.0;            ///< contact conductance to the road at nodes in contact, W/m^2/K
+  int cells = 20;                 ///< columns: cells per column
+  double depth = 0.002;           ///< columns: depth D, m
+  double grading = 1.2;           ///< columns: dz_{j+1} / dz_j >= 1 (finest at the surface)
+  double layer_thickness = 1e-4;  ///< layer: h, m
   double bulk_conductance = 2500.0;  ///< layer: H, W/m^2/K
   double rtol = 1e-6;
   double atol = 1e-8;                 ///< K (and J/m^2 for the loss accumulators)
@@ -92,7 +96,7 @@ struct ThermalEnergy {
   double stored_initial = 0;  ///< the same at the last set_temperature (0 from T0)
   // input and losses accumulate from construction or the last set_temperature
   double input = 0;       ///< sum A_n int q_n dt
-  double convection = 0;  ///< sum A_n int h_c (T_s - T_air) dt
+  double convection = 0;  ///< sum A_n int h (T_s - T_amb) dt: to air, and to the road (h_road)
   double bulk = 0;        ///< layer: sum A_n int H (T - T0) dt
   /// input - (stored - stored_initial) - convection - bulk
   double residual() const { return input - (stored - stored_initial) - convection - bulk; }
@@ -169,7 +173,7 @@ class SurfaceHeat : public OdeSystem {
   std::vector<int> pos_;               ///< node -> position in the unknown vector (RCM for band)
   std::vector<double> dz_, cinv_, G_;  ///< dz_j; 1/(rho c dz_j); face conductances k/d_{j+1/2}
   double s0_ = 1, s1_ = 0, sq_ = 0;    ///< T_s = s0 T_0 + s1 T_1 + sq F_{-1/2}
-  std::vector<double> q_, h_;          ///< forcing per node: flux, convection coefficient
+  std::vector<double> q_, h_, Ta_;     ///< forcing per node: flux, exchange coefficient, ambient T
   std::vector<double> input_, E_initial_, Ts_;
   bool exchange_ = false;             ///< call ghost_update_ at every evaluation
   std::vector<double> scratch_;       ///< node values with ghosts

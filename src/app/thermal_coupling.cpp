@@ -23,6 +23,8 @@ thermal::ThermalSettings settings_from(const Json& th) {
   s.T0 = th.at("initial_temperature");
   s.T_air = th.at("air_temperature");
   s.h_conv = th.at("convection");
+  s.T_road = th.at("road_temperature");
+  s.h_road = th.at("road_conductance");
   s.cells = th.at("columns").at("cells");
   s.depth = th.at("columns").at("depth");
   s.grading = th.at("columns").at("grading");

@@ -215,7 +215,16 @@ SchemaNode thermal_schema() {
   t.add("density", real_node("Rubber density.", 1100.0).positive().units("kg/m^3"));
   t.add("specific_heat", real_node("Rubber specific heat.", 1900.0).positive().units("J/kg/K"));
   t.add("initial_temperature", real_node("Initial temperature.", 293.15).positive().units("K"));
-  t.add("road_temperature", real_node("Road temperature.", 293.15).positive().units("K"));
+  t.add("road_temperature",
+        real_node("Road temperature (seen through road_conductance at nodes in contact).", 293.15)
+            .positive()
+            .units("K"));
+  t.add("road_conductance",
+        real_node("Contact conductance to the road at nodes in contact, on top of the "
+                  "partitioned frictional heat: h (T_road - T_s).",
+                  0.0)
+            .non_negative()
+            .units("W/m^2/K"));
   SchemaNode p = map_node("Share beta of the frictional power that enters the rubber.");
   p.add("type", enum_node("`fixed` (beta) or `effusivity` (beta = e_r/(e_r + e_road)).",
                           {"fixed", "effusivity"}, "effusivity"));

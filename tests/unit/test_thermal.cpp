@@ -242,6 +242,30 @@ TEST(SurfaceHeat, ConvectionAgainstExponentialDecay) {
   EXPECT_NEAR(e.residual(), 0.0, 1e-6 * e.convection);
 }
 
+TEST(SurfaceHeat, RoadConductanceAgainstExponentialDecay) {
+  // The same ODE at nodes in contact, with the road instead of the air: T = T_road + (T1 -
+  // T_road) exp(-h_road t / (rho c h)); the air's coefficient must not act there. 1e-5 K of 50 K.
+  ThermalSettings t = layer_settings();
+  t.bulk_conductance = 0;
+  t.h_conv = 1e4;  // would decay 50 x faster if it were used
+  t.T_air = 250;
+  t.h_road = 200;
+  t.T_road = 280;
+  SurfaceHeat heat(t, patch(2, 2, 1e-3));
+  std::vector<double> T1(heat.num_owned(), 330.0), q(heat.num_owned(), 0.0);
+  std::vector<unsigned char> contact(heat.num_owned(), 1);
+  heat.set_temperature(T1.data());
+  heat.set_forcing(q.data(), contact.data());
+  const double tau = t.rho * t.c * t.layer_thickness / t.h_road;
+  for (double time : {0.5 * tau, 2 * tau}) {
+    heat.advance_to(time);
+    const double exact = 280 + 50 * std::exp(-time / tau);
+    EXPECT_NEAR(heat.surface_temperature()[0], exact, 1e-5);
+  }
+  const auto e = heat.energy();
+  EXPECT_NEAR(e.residual(), 0.0, 1e-6 * e.convection);
+}
+
 // A non-uniform case that exercises every term: graded columns, a flux spot, half the nodes
 // out of contact with convection, lateral conduction.
 ThermalSettings mixed_settings(const char* solver) {
