@@ -1,4 +1,4 @@
-// The grip command line: run, check, schema, --version (DESIGN section 6).
+// The grip command line: run, check, schema, study, --version (DESIGN section 6).
 // Exit codes: 0 ok, 1 anything else, 2 input error, 3 numerical failure; every non-zero exit of
 // `run` prints one line to stderr and leaves summary.json with the status.
 #include <unistd.h>
@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "app/simulation.hpp"
+#include "app/study.hpp"
 #include "common/error.hpp"
 #include "fmt/format.h"
 #include "input/schema.hpp"
@@ -57,6 +58,9 @@ int main(int argc, char** argv) {
   check->add_option("FILE", file, "Scene file (YAML)")->required();
   check->add_option("--set", sets, "Override a key");
   app.add_subcommand("schema", "Print the input reference (Markdown)");
+  auto* study = app.add_subcommand("study", "Error against run time over a sweep (DESIGN 7)");
+  study->add_option("FILE", file, "Study file (YAML, top-level key 'study')")->required();
+  study->add_option("--output", output, "Output directory (overrides study.output)");
 
   // The command line is parsed before MPI and Kokkos start, so that --help and usage errors
   // are grip's alone.
@@ -80,6 +84,18 @@ int main(int argc, char** argv) {
     } catch (const grip::InputError& e) {
       if (root) std::cerr << "input error: " << e.what() << "\n";
       return 2;
+    }
+  }
+
+  if (app.got_subcommand("study")) {
+    try {
+      return grip::run_study(file, output, root);
+    } catch (const grip::InputError& e) {
+      if (root) std::cerr << "input error: " << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      if (root) std::cerr << "error: " << e.what() << "\n";
+      return 1;
     }
   }
 

@@ -14,6 +14,9 @@ using Json = nlohmann::ordered_json;
 /// Errors (missing file, empty file, YAML syntax with its line, no `scene` key) are InputError.
 Json read_scene_file(const std::string& path);
 
+/// The same for any top-level key (`study` files): the tree under `top`.
+Json read_yaml_tree(const std::string& path, const std::string& top);
+
 /// Applies one `--set KEY=VALUE` override. KEY is a dotted path starting at `scene`; VALUE is a
 /// YAML-like scalar (number, true/false, string) or a one-line list `[a, b, c]`.
 void apply_override(Json& scene, const std::string& assignment);

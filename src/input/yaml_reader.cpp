@@ -94,9 +94,9 @@ std::string one_line(const std::string& path, const std::string& what) {
 
 }  // namespace
 
-Json read_scene_file(const std::string& path) {
+Json read_yaml_tree(const std::string& path, const std::string& top) {
   if (std::filesystem::is_directory(path))
-    throw InputError(fmt::format("{}: is a directory, not a scene file", path));
+    throw InputError(fmt::format("{}: is a directory, not a {} file", path, top));
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("{}: cannot open scene file (no such file?)", path));
   std::stringstream buffer;
@@ -112,17 +112,22 @@ Json read_scene_file(const std::string& path) {
     }
   }
   if (blank)
-    throw InputError(fmt::format("{}: the file is empty (expected a top-level key 'scene')", path));
+    throw InputError(
+        fmt::format("{}: the file is empty (expected a top-level key '{}')", path, top));
   Teuchos::RCP<Teuchos::ParameterList> list;
   try {
     list = Teuchos::getParametersFromYamlString(text);
   } catch (const std::exception& e) {
     throw InputError(one_line(path, e.what()));
   }
-  if (list->name() != "scene")
+  if (list->name() != top)
     throw InputError(
-        fmt::format("{}: the top-level key must be 'scene' (got '{}')", path, list->name()));
-  return to_json(*list, "scene");
+        fmt::format("{}: the top-level key must be '{}' (got '{}')", path, top, list->name()));
+  return to_json(*list, top);
+}
+
+Json read_scene_file(const std::string& path) {
+  return read_yaml_tree(path, "scene");
 }
 
 }  // namespace grip
