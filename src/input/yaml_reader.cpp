@@ -98,7 +98,7 @@ Json read_yaml_tree(const std::string& path, const std::string& top) {
   if (std::filesystem::is_directory(path))
     throw InputError(fmt::format("{}: is a directory, not a {} file", path, top));
   std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open scene file (no such file?)", path));
+  if (!in) throw InputError(fmt::format("{}: cannot open {} file (no such file?)", path, top));
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
