@@ -75,7 +75,7 @@ Json read_study(const std::string& file) {
   }
   if (!s.contains("quantity")) throw InputError("study.quantity: required ({column: NAME})");
   Json& q = s["quantity"];
-  only_keys(q, "study.quantity", {"column", "at", "from", "to"});
+  only_keys(q, "study.quantity", {"column", "at", "from", "to", "offset"});
   if (!q.contains("column") || !q.at("column").is_string())
     throw InputError("study.quantity.column: required (a history.csv column)");
   if (!q.contains("at")) q["at"] = "final";
@@ -83,6 +83,8 @@ Json read_study(const std::string& file) {
   if (at != "final" && at != "mean" && at != "max" && at != "min")
     throw InputError(fmt::format("study.quantity.at: must be one of final, mean, max, min (got {})",
                                  describe(q.at("at"))));
+  if (!q.contains("offset")) q["offset"] = 0.0;  // e.g. T0: errors relative to the rise
+  number(q, "offset", "study.quantity");
   if (!q.contains("from")) q["from"] = 0.0;
   if (!q.contains("to")) q["to"] = 1e300;
   number(q, "from", "study.quantity");
@@ -120,7 +122,7 @@ int run_study(const std::string& file, const std::string& output_override, bool 
   const Json& sweep = st.at("sweep");
   const Json& q = st.at("quantity");
   const std::string column = q.at("column"), at = q.at("at");
-  const double from = q.at("from"), to = q.at("to");
+  const double from = q.at("from"), to = q.at("to"), offset = q.at("offset");
   const size_t n = sweep.begin()->size();
   // validate every variant before running any (a bad value stops the study at once)
   std::vector<Json> scenes;
@@ -174,6 +176,7 @@ int run_study(const std::string& file, const std::string& output_override, bool 
           throw InputError(fmt::format("study.quantity: no history row in [{}, {}] s", from, to));
         row.value = at == "mean" ? acc / m : acc;
       }
+      row.value -= offset;
     } catch (const NumericalFailure& e) {
       row.status = "numerical_failure";
       code = 3;

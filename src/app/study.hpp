@@ -7,7 +7,8 @@
 //     scene: ../examples/wave_1d.yaml        # relative to the study file
 //     sweep:                                  # one or more keys, lists of equal length
 //       scene.mesh.cells: ["[25,1,1]", "[50,1,1]", "[100,1,1]"]
-//     quantity: {column: reaction_base_x, at: final}   # final | mean | max | min [from, to]
+//     quantity: {column: reaction_base_x, at: final}   # final | mean | max | min [from, to];
+//                                                      # offset: subtracted first (e.g. T0)
 //     reference: {type: analytic, value: 0.1}          # | finest | richardson {order, ratio}
 //     output: out/studies/wave_1d
 //

@@ -1,0 +1,15 @@
+# What it shows: the seed's work-precision claim (issue 5 study 4): friction coefficient of the
+# sliding block at 8 bar (inputs/paper/block_sliding.yaml, mean mu_eff over 14-24 ms) for
+# side-mesh densities with the nodal area and with PCAM, against the finest nodal run, with the
+# run times. The same runs as docs/pcam.md (b) at 8 bar.
+# Run: build/grip study inputs/studies/pcam_block.yaml   (about 15 minutes: the fine runs)
+study:
+  title: PCAM block, side-mesh density, nodal against pcam
+  scene: ../paper/block_sliding.yaml
+  sweep:
+    scene.mesh.cells: ["[8,8,3]", "[8,8,3]", "[16,16,6]", "[16,16,6]", "[24,24,9]", "[24,24,9]"]
+    scene.contact.area: [pcam, nodal, pcam, nodal, pcam, nodal]
+    scene.constraints.top_plate.force: ["[0,0,-320]", "[0,0,-320]", "[0,0,-320]", "[0,0,-320]", "[0,0,-320]", "[0,0,-320]"]
+  quantity: {column: mu_eff, at: mean, from: 0.014}
+  reference: {type: finest}
+  output: out/studies/pcam_block
