@@ -68,13 +68,15 @@ ContactPair::ContactPair(std::vector<std::array<int, 4>> faces, std::vector<doub
   k_.resize(ns);
   m_.resize(ns);
   gamma_.resize(ns);
+  len_.resize(ns);
   A0_.resize(ns);
   for (int s = 0; s < ns; ++s) {
     const int i = node_[s];
     k_[s] = scratch_[3 * i];
     A0_[s] = scratch_[3 * i + 1];
     // Abaqus: elastic slip = 0.5% of the characteristic face length (mean sqrt(A) of its faces)
-    gamma_[s] = prm_.elastic_slip * 4.0 * scratch_[3 * i + 2] / std::max(count[i], 1.0);
+    len_[s] = 4.0 * scratch_[3 * i + 2] / std::max(count[i], 1.0);
+    gamma_[s] = prm_.elastic_slip * len_[s];
     m_[s] = mass[i];
   }
   se_.assign(3 * size_t(ns), 0.0);
@@ -255,6 +257,11 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
     tot.contact_area += As;
     tot.max_pressure = std::max(tot.max_pressure, p[s]);
     tot.nodes_in_contact += 1;
+    const double pen = -gap_[s] / len_[s];
+    if (pen > tot.max_penetration) {
+      tot.max_penetration = pen;
+      tot.max_penetration_node = i;
+    }
   }
   return tot;
 }

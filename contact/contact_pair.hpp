@@ -41,6 +41,8 @@ struct ContactTotals {
   double contact_energy = 0;    ///< J, penalty + elastic-stick energy
   double nodes_in_contact = 0;
   double wlf_clamped = 0;
+  double max_penetration = 0;     ///< largest penetration / characteristic face length
+  int max_penetration_node = -1;  ///< local node of it
 };
 
 class ContactPair {
@@ -93,7 +95,7 @@ class ContactPair {
   RigidSurface master_;
   ContactParams prm_;
   // per slave node
-  std::vector<double> k_, m_, gamma_, A0_, se_, energy_;
+  std::vector<double> k_, m_, gamma_, len_, A0_, se_, energy_;  ///< len_: mean sqrt(A) of faces
   std::vector<double> ft_;     ///< [s][3] tangential force of the last step
   std::vector<double> stick_;  ///< elastic-stick energy (tangential work not dissipated)
   std::vector<double> gap_, nm_, vm_, N_, A_pcam_, A_nodal_, p_pcam_, p_nodal_, mu_, slip_rate_;

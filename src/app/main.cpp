@@ -125,6 +125,22 @@ int main(int argc, char** argv) {
       fmt::print(stderr,
                  "grip: {} steps in {:.2f} s on {} rank{}, max energy error {:.2e}; output in {}\n",
                  r.steps, r.wall_time_s, r.ranks, r.ranks > 1 ? "s" : "", r.max_energy_error, dir);
+    if (root) {
+      // the run's error indicators beside its run time (also in summary.json "indicators")
+      std::string line = fmt::format(
+          "grip: penetration {:.2e} of face length, hourglass {:.2f} % "
+          "of internal energy",
+          r.max_penetration, 100 * r.max_hourglass_share);
+      if (!r.thermal.empty())
+        line += fmt::format(", CVODE local error {:.2e}, coupling lag {:.2e}",
+                            r.thermal.at("est_local_error").get<double>(),
+                            r.thermal.at("coupling_lag").get<double>());
+      std::string times;
+      for (const auto& [k, v] : r.timers.items())
+        times += fmt::format("{}{} {:.2f} s", times.empty() ? "" : ", ", k.substr(0, k.size() - 2),
+                             v.get<double>());
+      fmt::print(stderr, "{}\ngrip: wall time: {}\n", line, times);
+    }
     return 0;
   } catch (const grip::InputError& e) {
     if (root) std::cerr << "input error: " << e.what() << "\n";

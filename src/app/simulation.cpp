@@ -653,6 +653,9 @@ RunResult Simulation::run() {
   if (h_int <= 0) h_int = t_end / 1000;
   if (f_int <= 0) f_int = t_end / 10;
   const double energy_limit = scene_.at("watchdog").at("energy_error");
+  const double pen_limit = scene_.at("watchdog").at("penetration");
+  const double wlf_limit = scene_.at("watchdog").at("wlf_clamps").get<double>();
+  const double T_limit = scene_.at("watchdog").at("max_temperature");
 
   res.ranks = ex_->size();
   res.columns = history_base_columns();
@@ -699,6 +702,28 @@ RunResult Simulation::run() {
       thermal_->sync(t_, *contact_, T_node_.data());
       t_thermal_.stop();
       while (next_sync <= t_ + 1e-9 * thermal_->interval()) next_sync += thermal_->interval();
+      // temperature watchdog: NaN or above the limit at any surface node
+      double tw[2] = {-1e300, 0};  // max T, NaN count
+      const auto& sn = contact_->slave_nodes();
+      for (int s = 0; s < contact_->num_slave(); ++s)
+        if (contact_->owned(s)) {
+          const double T = T_node_[sn[s]];
+          if (!std::isfinite(T))
+            tw[1] += 1;
+          else
+            tw[0] = std::max(tw[0], T);
+        }
+      ex_->max(tw, 2);
+      if (tw[1] > 0)
+        fail(
+            fmt::format("surface temperature is not finite at {:.0f} node(s) at step {}, t = "
+                        "{:.6g} s",
+                        tw[1], step_, t_));
+      if (tw[0] > T_limit)
+        fail(
+            fmt::format("surface temperature {:.1f} K above scene.watchdog.max_temperature = "
+                        "{:.1f} K at step {}, t = {:.6g} s",
+                        tw[0], T_limit, step_, t_));
     }
     if (elem_.inverted >= 0)
       fail(fmt::format("element {} inverted (J = {:.3g}) at step {}, t = {:.6g} s",
@@ -834,8 +859,29 @@ RunResult Simulation::run() {
       sums[11] = ctot_.contact_energy;
     }
     ex_->sum(sums, 12);
-    double cmax[2] = {contact_ ? ctot_.max_pressure : 0.0, contact_ ? ctot_.wlf_clamped : 0.0};
-    ex_->max(cmax, 2);
+    double cmax[3] = {contact_ ? ctot_.max_pressure : 0.0, contact_ ? ctot_.wlf_clamped : 0.0,
+                      contact_ ? ctot_.max_penetration : 0.0};
+    ex_->max(cmax, 3);
+    if (contact_) {
+      res.max_penetration = std::max(res.max_penetration, cmax[2]);
+      if (cmax[2] > pen_limit) {
+        // the node: the lowest global id among the ranks that hold the largest value
+        double id = ctot_.max_penetration == cmax[2] && ctot_.max_penetration_node >= 0
+                        ? -double(lm_.node_gid[ctot_.max_penetration_node])
+                        : -1e300;
+        ex_->max(&id, 1);
+        fail(
+            fmt::format("node {} penetrates the master by {:.3g} of its face length, above "
+                        "scene.watchdog.penetration = {:.3g}, at step {}, t = {:.6g} s (raise "
+                        "contact.penalty_scale)",
+                        static_cast<long long>(-id), cmax[2], pen_limit, step_, t_));
+      }
+      if (cmax[1] > wlf_limit)
+        fail(
+            fmt::format("{:.0f} contact nodes had T - T_ref at or below the WLF pole -C2 in one "
+                        "step, above scene.watchdog.wlf_clamps = {:.0f}, at step {}, t = {:.6g} s",
+                        cmax[1], wlf_limit, step_, t_));
+    }
     FD += sums[5];
     if (!std::isfinite(sums[4]))
       fail(fmt::format("velocity is not finite at step {}, t = {:.6g} s (dt = {:.3g} s)", step_, t_,
@@ -865,7 +911,10 @@ RunResult Simulation::run() {
       if (step_ == 0) E0 = Etot;
       const double denom = std::max({KE, IE, std::abs(W_n)});
       const double err = denom > 0 ? std::abs(Etot - E0) / denom : 0.0;
-      if (step_ >= kEnergyCheckStart) res.max_energy_error = std::max(res.max_energy_error, err);
+      if (step_ >= kEnergyCheckStart) {
+        res.max_energy_error = std::max(res.max_energy_error, err);
+        if (IE > 0) res.max_hourglass_share = std::max(res.max_hourglass_share, e[2] / IE);
+      }
       // columns of physics the scene lacks (contact, thermal) are zero
       const double Ft = std::sqrt(sums[7] * sums[7] + sums[8] * sums[8] + sums[9] * sums[9]);
       const double mu_eff = sums[6] > 0 ? Ft / sums[6] : 0.0;
@@ -989,6 +1038,18 @@ Json summary_of(const RunResult& r, const Json& scene, const std::string& status
   s["added_mass_kg"] = r.added_mass;
   s["timers"] = r.timers;
   if (!r.thermal.empty()) s["thermal"] = r.thermal;
+  // the run's own error indicators, beside its run time (issue 5)
+  Json ind = {{"energy_error", r.max_energy_error},
+              {"max_penetration_per_face_length", r.max_penetration},
+              {"max_hourglass_share", r.max_hourglass_share}};
+  if (!r.thermal.empty()) {
+    ind["cvode_est_local_error"] = r.thermal.at("est_local_error");
+    ind["coupling_lag"] = r.thermal.at("coupling_lag");  // mean relative change per interval
+    ind["coupling_lag_max"] = r.thermal.at("coupling_lag_max");
+    ind["thermal_closure_error"] = r.thermal.at("closure_error");
+  }
+  ind["wall_time_s"] = r.wall_time_s;
+  s["indicators"] = ind;
   Json fin = Json::object();
   if (!r.history.empty())
     for (size_t i = 0; i < r.columns.size(); ++i) fin[r.columns[i]] = r.history.back()[i];

@@ -31,6 +31,9 @@ struct RunResult {
   int ranks = 1;
   Json timers = Json::object();
   Json thermal = Json::object();  ///< CVODE statistics and energy closure (thermal scenes)
+  // error indicators of the run (summary.json "indicators")
+  double max_penetration = 0;      ///< largest contact penetration / face length
+  double max_hourglass_share = 0;  ///< largest hourglass / internal energy (from step 100)
 
   /// Value of a column in the last row (throws if the column does not exist).
   double final_value(const std::string& column) const;

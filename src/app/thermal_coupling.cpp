@@ -192,6 +192,15 @@ void ThermalCoupling::sync(double t, const ContactPair& contact, double* T_node)
   double v[4] = {dE_sum, en.stored - en.stored_initial, en.convection + en.bulk, en.input};
   MPI_Allreduce(MPI_IN_PLACE, v, 4, MPI_DOUBLE, MPI_SUM, comm_);
   totals_.dissipation += v[0];
+  // coupling lag: relative change of the total frictional power from one interval to the next
+  const double P = v[0] / dt;
+  if (syncs_ > 1 && std::max(P, P_last_) > 0) {
+    const double lag = std::abs(P - P_last_) / std::max(P, P_last_);
+    max_lag_ = std::max(max_lag_, lag);
+    sum_lag_ += lag;
+    ++n_lag_;
+  }
+  P_last_ = P;
   totals_.heat_into_body = v[1];
   totals_.losses = v[2];
   totals_.input = v[3];
@@ -226,7 +235,9 @@ Json ThermalCoupling::stats() const {
               {"heat_into_body_J", T.heat_into_body},
               {"heat_to_road_J", T.heat_to_road},
               {"losses_J", T.losses},
-              {"closure_error", closure}};
+              {"closure_error", closure},
+              {"coupling_lag", n_lag_ > 0 ? sum_lag_ / n_lag_ : 0.0},
+              {"coupling_lag_max", max_lag_}};
 }
 
 }  // namespace grip

@@ -63,6 +63,8 @@ class ThermalCoupling {
   /// CVODE statistics, the solver used, the energy closure and the wall time.
   Json stats() const;
   double wall_time() const { return wall_; }
+  /// largest relative change of the total frictional power between consecutive intervals
+  double coupling_lag_max() const { return max_lag_; }
 
  private:
   void ghost_update(double* values, int ncomp);
@@ -84,6 +86,9 @@ class ThermalCoupling {
   double stored_initial_ = 0;
   double wall_ = 0;
   long syncs_ = 0;
+  /// total frictional power of the last interval; largest, summed and counted relative change
+  double P_last_ = 0, max_lag_ = 0, sum_lag_ = 0;
+  long n_lag_ = 0;
 };
 
 }  // namespace grip

@@ -306,6 +306,23 @@ SchemaNode build() {
                                   "start-up transient of the ratio).",
                                   0.5)
                             .positive());
+  w.add("penetration",
+        real_node("Limit of a contact node's penetration, as a fraction of the characteristic "
+                  "length (mean sqrt(area)) of its slave faces: a penalty too soft for the load.",
+                  0.5)
+            .positive());
+  w.add("max_temperature",
+        real_node("Limit of the surface temperature (and its NaN check); rubber decomposes "
+                  "near 600 K.",
+                  1000.0)
+            .positive()
+            .units("K"));
+  w.add("wlf_clamps",
+        int_node("Stop when more than this many contact-node evaluations in one step had "
+                 "T - T_ref at or below the WLF pole -C2 (clamped, DESIGN 1.4); the default "
+                 "only counts them.",
+                 1000000000)
+            .range(0, 1e15));
   s.add("watchdog", w);
   SchemaNode o = map_node("Output files.");
   o.add("directory", string_node("Output directory (overridden by --output).", "out"));

@@ -1,0 +1,19 @@
+# What it shows (issue 5 point 4): sliding at 30 m/s with frictional heating (WLF-Savkoor): flash temperatures of tens of kelvin within milliseconds. How long: ~2 s.
+scene:
+  title: Stress - 30 m/s with heating
+  mesh: {generator: box, size: [0.020, 0.020, 0.010], cells: [6, 6, 2]}
+  material: {model: neo_hookean, density: 1100.0, C10: 0.5e6, bulk_modulus: 50.0e6}
+  element: {formulation: fbar}
+  damping: {mass_proportional: 6000.0}
+  constraints:
+    top_plate: {nodes: top, type: rigid_plate, force: [0, 0, -120.0], fixed: [x, y], amplitude: {type: smooth_step, start: 0.0, end: 0.002}}
+  rigid_surfaces:
+    road: {type: plane, velocity: [30.0, 0, 0], amplitude: {type: smooth_step, start: 0.002, end: 0.0025}}
+  contact:
+    slave: [bottom, sides]
+    master: road
+    friction: {mu0: 1.0, p_ref: 0.3e6, k: 0.1, rate_temperature: {model: wlf_savkoor, f_min: 0.3, h: 1.0, v_m: 100.0, C1: 8.86, C2: 101.6, T_ref: 293.15}}
+  thermal: {enabled: true, columns: {cells: 30, depth: 0.002, grading: 1.2}, coupling_interval: 2.0e-5}
+  time: {end: 0.006}
+  watchdog: {energy_error: 0.1}
+  output: {directory: out/stress/fast_hot}

@@ -1,0 +1,103 @@
+// Requirement (issue 5 point 4): the stiff and extreme scenes of inputs/stress/ either finish
+// with finite outputs and an energy error under the scene's limit, or stop with a
+// NumericalFailure (exit 3) whose message is one line naming the cause; and each watchdog
+// (penetration, temperature, WLF clamps, energy) stops a run that passes its scene key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "app/simulation.hpp"
+#include "common/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+grip::Json load(const std::string& name) {
+  return grip::read_scene_file(std::string(GRIP_SOURCE_DIR) + "/inputs/stress/" + name + ".yaml");
+}
+
+grip::RunOptions quiet() {
+  grip::RunOptions o;
+  o.write_files = false;
+  return o;
+}
+
+// the message of the NumericalFailure a run stops with ("" if it finishes)
+std::string failure(const grip::Json& scene) {
+  try {
+    grip::run_scene(grip::resolve_scene(scene), quiet());
+  } catch (const grip::NumericalFailure& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+class StressScenes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StressScenes, FinishFiniteOrStopWithOneLine) {
+  const grip::Json scene = grip::resolve_scene(load(GetParam()));
+  try {
+    const grip::RunResult r = grip::run_scene(scene, quiet());
+    ASSERT_FALSE(r.history.empty());
+    for (const auto& row : r.history)
+      for (size_t c = 0; c < row.size(); ++c)
+        ASSERT_TRUE(std::isfinite(row[c])) << r.columns[c] << " at t = " << row[0];
+    EXPECT_LT(r.max_energy_error, scene.at("watchdog").at("energy_error").get<double>());
+    std::printf("%s: finished, %d steps, energy error %.2e, penetration %.2e, %.2f s\n",
+                GetParam().c_str(), r.steps, r.max_energy_error, r.max_penetration, r.wall_time_s);
+  } catch (const grip::NumericalFailure& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_NE(m.find("step"), std::string::npos) << m;
+    std::printf("%s: stopped: %s\n", GetParam().c_str(), m.c_str());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Inputs, StressScenes,
+                         ::testing::Values("high_load", "fast_hot", "steep_k", "pcam_alpha_1000",
+                                           "stiff_penalty", "incompressible", "wlf_pole",
+                                           "thin_cells"));
+
+TEST(Watchdogs, PenetrationOfASoftPenalty) {
+  grip::Json s = load("high_load");
+  s["contact"]["penalty_scale"] = 1e-3;  // 10^4 softer: the block sinks into the road
+  const std::string m = failure(s);
+  std::printf("%s\n", m.c_str());
+  EXPECT_NE(m.find("penetrates the master by"), std::string::npos) << m;
+  EXPECT_NE(m.find("scene.watchdog.penetration = 0.5"), std::string::npos) << m;
+  EXPECT_NE(m.find("node "), std::string::npos) << m;
+}
+
+TEST(Watchdogs, SurfaceTemperature) {
+  grip::Json s = load("fast_hot");
+  s["watchdog"]["max_temperature"] = 320.0;  // the flash temperature passes 400 K
+  const std::string m = failure(s);
+  std::printf("%s\n", m.c_str());
+  EXPECT_NE(m.find("above scene.watchdog.max_temperature = 320.0 K"), std::string::npos) << m;
+}
+
+TEST(Watchdogs, WlfPoleClamps) {
+  // T_ref 101 K above T0 (the pole is 101.6 K below T_ref); a cold road (283 K) through a
+  // contact conductance cools the surface past the pole, and the watchdog allows no clamp
+  grip::Json s = load("wlf_pole");
+  s["contact"]["friction"]["rate_temperature"]["T_ref"] = 293.15 + 101.0;
+  s["thermal"]["road_temperature"] = 283.15;
+  s["thermal"]["road_conductance"] = 1e5;
+  s["watchdog"]["wlf_clamps"] = 0;
+  const std::string m = failure(s);
+  std::printf("%s\n", m.c_str());
+  EXPECT_NE(m.find("at or below the WLF pole"), std::string::npos) << m;
+  EXPECT_NE(m.find("scene.watchdog.wlf_clamps = 0"), std::string::npos) << m;
+}
+
+TEST(Watchdogs, EnergyBalance) {
+  grip::Json s = load("stiff_penalty");
+  s["watchdog"]["energy_error"] = 1e-3;  // the stiff penalty's balance error exceeds it
+  const std::string m = failure(s);
+  std::printf("%s\n", m.c_str());
+  EXPECT_NE(m.find("energy balance error"), std::string::npos) << m;
+}
