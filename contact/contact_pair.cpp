@@ -4,6 +4,7 @@
 #include "contact/contact_pair.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -165,8 +166,10 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
     in_contact_[s] = ok && g < 0.0;
   }
   // 2. the area that feeds mu; the nodal area is also the floor of the pcam area
+  const auto a0 = std::chrono::steady_clock::now();
   areas(x0, u, false, A_nodal_, assemble);
   if (prm_.pcam) areas(x0, u, true, A_pcam_, assemble);
+  area_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - a0).count();
   const std::vector<double>& A = prm_.pcam ? A_pcam_ : A_nodal_;
   std::vector<double>& p = prm_.pcam ? p_pcam_ : p_nodal_;
   // 3. forces on owned nodes

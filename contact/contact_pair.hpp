@@ -84,6 +84,8 @@ class ContactPair {
   const std::vector<double>& reference_area() const { return A0_; }
   const std::vector<double>& dissipated() const { return energy_; }
   bool owned(int s) const { return node_[s] < num_owned_; }
+  /// wall time spent in the nodal areas (nodal and, when used, PCAM) of the steps, s
+  double area_seconds() const { return area_seconds_; }
 
  private:
   void areas(const double* x0, const double* u, bool pcam, std::vector<double>& A,
@@ -102,6 +104,7 @@ class ContactPair {
   std::vector<int> status_;
   std::vector<char> in_contact_;
   std::vector<double> scratch_;  ///< [num_local] for the assembly of areas
+  double area_seconds_ = 0;
 };
 
 }  // namespace grip

@@ -1018,6 +1018,7 @@ void Simulation::finish_result() {
                  {"update_s", t_update_.totalElapsedTime()},
                  {"output_s", t_output_.totalElapsedTime()},
                  {"contact_s", t_contact_.totalElapsedTime()}};
+  if (contact_) res_.timers["contact_areas_s"] = contact_->area_seconds();  // inside contact_s
   if (thermal_) {
     res_.timers["thermal_s"] = t_thermal_.totalElapsedTime();
     res_.thermal = thermal_->stats();
