@@ -17,6 +17,7 @@ function(grip_mpi_test name)
   target_link_libraries(${name} PRIVATE grip_app GTest::gtest)
   target_compile_definitions(${name} PRIVATE GRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              GRIP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
                                 ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
   set_tests_properties(${name} PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2

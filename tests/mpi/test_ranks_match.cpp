@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <Tpetra_Core.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "app/simulation.hpp"
 #include "input/json_tree.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -55,7 +57,9 @@ grip::Json block_scene(const std::string& formulation) {
   })");
 }
 
-void compare(const grip::RunResult& one, const grip::RunResult& two) {
+// worst: the largest difference over all columns and rows, relative to the column's scale
+void compare(const grip::RunResult& one, const grip::RunResult& two, double& worst) {
+  worst = 0;
   ASSERT_EQ(one.columns, two.columns);
   ASSERT_EQ(one.history.size(), two.history.size());
   EXPECT_EQ(one.steps, two.steps);
@@ -78,10 +82,13 @@ void compare(const grip::RunResult& one, const grip::RunResult& two) {
     // energy_error is already relative to the energies (|E - E0| / max(KE, IE, WK)): the
     // cancellation in E - E0 makes its own relative digits meaningless; compare it absolutely
     if (one.columns[c] == "energy_error") scale = 1.0;
-    for (size_t r = 0; r < one.history.size(); ++r)
+    for (size_t r = 0; r < one.history.size(); ++r) {
+      if (scale > 0)
+        worst = std::max(worst, std::abs(one.history[r][c] - two.history[r][c]) / scale);
       EXPECT_LE(std::abs(one.history[r][c] - two.history[r][c]), 1e-10 * scale + 1e-300)
           << one.columns[c] << " row " << r << ": " << one.history[r][c] << " vs "
           << two.history[r][c];
+    }
   }
 }
 
@@ -98,7 +105,11 @@ TEST_P(RanksMatch, HistoryEqualsOneRank) {
   dist.output_dir = std::string(GRIP_BINARY_DIR) + "/test_tmp/mpi_" + GetParam();
   const grip::RunResult two = grip::run_scene(scene, dist);
   EXPECT_EQ(two.ranks, 2);
-  compare(one, two);
+  double worst = 0;
+  compare(one, two, worst);
+  grip::test::record("1 rank vs 2 ranks, " + GetParam(),
+                     "worst history difference / column scale", worst, 1e-10)
+      .note("the reference with a serial communicator inside the same 2-rank job");
   if (GetParam().rfind("contact", 0) == 0) {
     // the comparison is not vacuous: the block is pressed (120 N) and dragged by the road
     EXPECT_NEAR(one.final_value("normal_force"), 120.0, 5.0);

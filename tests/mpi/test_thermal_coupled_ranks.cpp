@@ -20,6 +20,7 @@
 #include <cmath>
 
 #include "app/simulation.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -70,6 +71,11 @@ TEST(ThermalRanks, CoupledHistoryEqualsOneRankWithinTheCvodeTolerance) {
                 worst_mu);
   EXPECT_LT(worst_T, 1.5e-3);
   EXPECT_LT(worst_mu, 2e-4);
+  const char* cr = "thin block on a rotating drum, wlf_savkoor, 1 rank klu vs 2 ranks spgmr";
+  grip::test::record(cr, "max temperature difference", worst_T, 1.5e-3)
+      .unit("K")
+      .note("5 x rtol T");
+  grip::test::record(cr, "max mu_eff difference", worst_mu, 2e-4);
   // not vacuous: the surface heats non-uniformly by several kelvin
   EXPECT_GT(
       one.final_value("max_surface_temperature") - one.final_value("mean_contact_temperature"),

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "tests/support/record.hpp"
 #include "thermal/thermal.hpp"
 
 namespace {
@@ -153,6 +154,15 @@ TEST(ThermalRanks, TwoRanksMatchOneRank) {
       "steps %ld, ghost updates %ld\n",
       rank, d_spgmr, d_klu, rise, st.steps, calls);
   EXPECT_GT(rise, 1.0);
+  double d_local[2] = {d_spgmr, d_klu}, d_all[2];
+  MPI_Allreduce(d_local, d_all, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  const char* tr = "thermal strip 12 x 5 on 2 ranks (ghosts by MPI_Sendrecv)";
+  grip::test::record(tr, "max |2 ranks - 1 rank spgmr|", d_all[0], 1e-4)
+      .unit("K")
+      .note("same algorithm up to the order of the reductions");
+  grip::test::record(tr, "max |2 ranks - 1 rank klu|", d_all[1], 1e-4)
+      .unit("K")
+      .note("sum of the two global time errors at rtol 1e-8");
   // energy over both ranks: the input equals the 1-rank one, and closes
   const auto e = heat.energy();
   double local[2] = {e.input, e.residual()}, total[2];
@@ -187,8 +197,14 @@ TEST(ThermalRanks, ARankWithoutSurfaceNodes) {
   }
   const auto st = heat.stats();
   EXPECT_EQ(heat.num_owned(), rank == 0 ? nx * ny : 0);
-  for (int n = 0; n < heat.num_owned(); ++n)
+  double d_empty = 0;
+  for (int n = 0; n < heat.num_owned(); ++n) {
     EXPECT_NEAR(heat.surface_temperature()[n], ref[n], 1e-4) << "node " << n;
+    d_empty = std::max(d_empty, std::abs(heat.surface_temperature()[n] - ref[n]));
+  }
+  grip::test::record("thermal strip on 2 ranks, rank 1 without surface nodes",
+                     "max |2 ranks - 1 rank spgmr| (rank 0)", d_empty, 1e-4)
+      .unit("K");
   long all[2] = {calls, st.steps}, other[2];
   MPI_Allreduce(all, other, 2, MPI_LONG, MPI_MIN, MPI_COMM_WORLD);
   EXPECT_EQ(other[1], st.steps);  // both ranks took the same steps

@@ -4,9 +4,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
 
 #include "common/error.hpp"
 #include "contact/friction_law.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -19,6 +22,11 @@ TEST(FrictionLaw, WlfShiftAtTheIssuePoints) {
   EXPECT_NEAR(law.log10_aT(280.0), 2.1716, 5e-5);
   EXPECT_NEAR(law.log10_aT(310.0), -0.7939, 5e-5);
   EXPECT_NEAR(law.log10_aT(350.0), -2.9222, 5e-5);
+  for (const auto& [T, ref] : {std::pair{280.0, 2.1716}, {310.0, -0.7939}, {350.0, -2.9222}})
+    grip::test::record("friction law, WLF shift (C1 8.86, C2 101.6, T_ref 300 K)",
+                       "log10 aT at " + std::to_string(int(T)) + " K", law.log10_aT(T), 5e-5)
+        .reference(ref)
+        .note("the issue's 4 decimals");
   EXPECT_DOUBLE_EQ(law.log10_aT(300.0), 0.0);
 }
 
@@ -33,6 +41,10 @@ TEST(FrictionLaw, SavkoorPeakAndWidth) {
   const double expect = 0.4 + 0.6 / std::exp(1.0);
   EXPECT_NEAR(law.rate_temperature(0.01 * std::pow(10.0, 2.0), 293.15), expect, 1e-14);
   EXPECT_NEAR(law.rate_temperature(0.01 * std::pow(10.0, -2.0), 293.15), expect, 1e-14);
+  grip::test::record("friction law, Savkoor", "f at v_m 10^(1/h) - (f_min + (1 - f_min)/e)",
+                     law.rate_temperature(0.01 * std::pow(10.0, 2.0), 293.15) - expect, 1e-14);
+  grip::test::record("friction law, Savkoor", "f at v_m 10^(-1/h) - (f_min + (1 - f_min)/e)",
+                     law.rate_temperature(0.01 * std::pow(10.0, -2.0), 293.15) - expect, 1e-14);
   // below v_eps the rate is taken as v_eps
   EXPECT_DOUBLE_EQ(law.rate_temperature(0.0, 293.15), law.rate_temperature(law.v_eps, 293.15));
 }
@@ -45,6 +57,8 @@ TEST(FrictionLaw, WlfSavkoorShiftsThePeak) {
   const double dT = law.C2 / (law.C1 - 1.0);  // -C1 dT/(C2 + dT) = -1
   EXPECT_NEAR(law.log10_aT(300.0 + dT), -1.0, 1e-14);
   EXPECT_NEAR(law.rate_temperature(10 * law.v_m, 300.0 + dT), 1.0, 1e-12);
+  grip::test::record("friction law, WLF-Savkoor", "peak at 10 v_m where log10 aT = -1, f - 1",
+                     law.rate_temperature(10 * law.v_m, 300.0 + dT) - 1.0, 1e-12);
   bool clamped = false;
   const double f = law.rate_temperature(1.0, 300.0 - law.C2 - 5.0, &clamped);  // past the pole
   EXPECT_TRUE(clamped);
@@ -65,6 +79,8 @@ TEST(FrictionLaw, PressureFloorAndCap) {
   law.mu_max = 10.0;
   EXPECT_DOUBLE_EQ(law.mu(10.0, 0, 0), law.mu(1e3, 0, 0));
   EXPECT_NEAR(law.mu(1e3, 0, 0), std::pow(1e3 / 0.3e6, -0.2), 1e-14);
+  grip::test::record("friction law, pressure floor", "mu at the floor - (p_floor/p_ref)^-k",
+                     law.mu(1e3, 0, 0) - std::pow(1e3 / 0.3e6, -0.2), 1e-14);
 }
 
 TEST(FrictionLaw, TableIsBilinearInLog10vAndT) {
@@ -81,6 +97,9 @@ TEST(FrictionLaw, TableIsBilinearInLog10vAndT) {
   EXPECT_DOUBLE_EQ(law.rate_temperature(1.0, 320.0), 1.3);
   // centre: mean of the four corners
   EXPECT_NEAR(law.rate_temperature(0.1, 300.0), (0.5 + 0.7 + 0.9 + 1.3) / 4, 1e-14);
+  grip::test::record("friction law, table", "centre value - mean of the corners",
+                     law.rate_temperature(0.1, 300.0) - (0.5 + 0.7 + 0.9 + 1.3) / 4, 1e-14)
+      .note("bilinear in log10 v and T");
   // clamped outside the grid
   EXPECT_DOUBLE_EQ(law.rate_temperature(1e3, 400.0), 1.3);
   {

@@ -3,9 +3,13 @@
 // counted by `nodal` and not by `pcam`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "contact/contact_pair.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -46,6 +50,15 @@ TEST(Pcam, WeightAtAlpha20) {
     // the face is (nearly) flat: |a . n| = 1 (up to the tilt of 1e-3), each node gets w/4
     const double w = std::exp(20.0 * (0.25 * nc - 1.0));
     EXPECT_NEAR(w, expect[nc - 1], 5e-4 * expect[nc - 1]);  // the issue's 4 digits
+    char w_text[32];
+    std::snprintf(w_text, sizeof w_text, "%.4g", expect[nc - 1]);
+    double dev = 0;
+    for (int a = 0; a < nc; ++a) dev = std::max(dev, std::abs(pair.area_pcam()[a] - w / 4) / w);
+    grip::test::record("PCAM weight, alpha = 20",
+                       "node area / (w/4) - 1 with " + std::to_string(nc) + " of 4 nodes in contact",
+                       dev, 2e-6)
+        .note(std::string("w = exp(20 (phi - 1)) = ") + w_text +
+              " (issue); the nodes are 1e-3 off the plane");
     // (the nodes are 1e-3 off the plane: |a . n| = 1 - O(1e-6))
     for (int a = 0; a < nc; ++a) EXPECT_NEAR(pair.area_pcam()[a], w / 4, 2e-6 * w) << nc;
     // with the default floor A_min = 1e-6 A_nodal the area is max(w/4, 2.5e-7)
@@ -77,6 +90,8 @@ TEST(Pcam, ProjectedAreaOfATiltedFace) {
   for (int a = 0; a < 4; ++a) A += pair.area_pcam()[a], An += pair.area_nodal()[a];
   EXPECT_NEAR(A, 0.5, 1e-14);   // projected: cos 60
   EXPECT_NEAR(An, 1.0, 1e-14);  // nodal: the full area
+  grip::test::record("PCAM, unit face tilted by 60 degrees", "pcam area - cos 60", A - 0.5, 1e-14);
+  grip::test::record("PCAM, unit face tilted by 60 degrees", "nodal area - 1", An - 1.0, 1e-14);
 }
 
 TEST(Pcam, SideFacesCountedByNodalNotByPcam) {
@@ -104,6 +119,12 @@ TEST(Pcam, SideFacesCountedByNodalNotByPcam) {
     // the side face is 1 + 1e-6 high once its bottom edge has moved down by 1e-6
     EXPECT_NEAR(pair.area_nodal()[0], 0.25 + 0.25 * (1 + 1e-6), 1e-12);
     if (pcam) EXPECT_NEAR(pair.area_pcam()[0], 0.25, 1e-12);
+    grip::test::record("PCAM, side face of a pressed corner",
+                       std::string(pcam ? "pcam" : "nodal") + " area of the edge node - expected",
+                       pcam ? pair.area_pcam()[0] - 0.25
+                            : pair.area_nodal()[0] - (0.25 + 0.25 * (1 + 1e-6)),
+                       1e-12)
+        .note(pcam ? "side face not counted" : "side face counted");
   }
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "tests/support/record.hpp"
 #include "thermal/thermal.hpp"
 
 namespace {
@@ -41,6 +42,13 @@ TEST(HeatPartition, EffusivityOfRubberAgainstGranite) {
   const double beta = grip::thermal::partition_beta("effusivity", 0.5, 0.25, 1100, 1900, 2421);
   EXPECT_NEAR(beta, 722.841614740048 / (722.841614740048 + 2421), 1e-12);
   EXPECT_NEAR(beta, 0.229923, 5e-7);  // 6 digits of the exact value
+  grip::test::record("heat partition, rubber on granite", "effusivity sqrt(k rho c)",
+                     grip::thermal::effusivity(0.25, 1100, 1900), 1e-9)
+      .reference(722.841614740048)
+      .unit("W s^0.5/(m^2 K)");
+  grip::test::record("heat partition, rubber on granite", "beta = e / (e + e_road)", beta, 5e-7)
+      .reference(0.229923)
+      .note("6 digits of the exact value (the issue text quotes 0.229)");
   EXPECT_DOUBLE_EQ(grip::thermal::partition_beta("fixed", 0.3, 0.25, 1100, 1900, 2421), 0.3);
   // equal effusivities share the heat equally
   EXPECT_NEAR(grip::thermal::partition_beta("effusivity", 0, 1, 1, 1, 1), 0.5, 1e-15);
@@ -209,10 +217,17 @@ TEST(SurfaceHeat, LayerModelAgainstItsExactSolution) {
       }
     }
     std::printf("layer, %s: max error %.2e K\n", solver, worst);
+    grip::test::record(std::string("layer model, constant flux, ") + solver,
+                       "max error vs T0 + q/H (1 - exp(-t/tau))", worst, 1e-5)
+        .unit("K")
+        .note("rise 20 K; CVODE rtol 1e-9");
     // energy: input = stored + bulk loss (J/m^2 per node), closure to 1e-6 of the input
     const double in = heat.heat_input(4), st = heat.stored_heat(4), bulk = heat.bulk_loss(4);
     EXPECT_NEAR(in, q * 3 * tau, 1e-12 * in);
     EXPECT_NEAR(in - st - bulk, 0.0, 1e-6 * in) << solver;
+    grip::test::record(std::string("layer model, constant flux, ") + solver,
+                       "energy closure (input - stored - bulk) / input", (in - st - bulk) / in,
+                       1e-6);
   }
 }
 
@@ -235,11 +250,18 @@ TEST(SurfaceHeat, ConvectionAgainstExponentialDecay) {
     EXPECT_NEAR(heat.surface_temperature()[0], exact, 1e-5);
     std::printf("convection t = %.1f tau: error %.2e K\n", time / tau,
                 heat.surface_temperature()[0] - exact);
+    grip::test::record("layer model, convection decay",
+                       "error at t = " + std::to_string(time / tau).substr(0, 3) + " tau",
+                       heat.surface_temperature()[0] - exact, 1e-5)
+        .unit("K")
+        .note("exact T_air + (T1 - T_air) exp(-h_c t/(rho c h)), 50 K drop");
   }
   // the convection loss is the drop of stored heat (closure to 1e-6 of the loss)
   const auto e = heat.energy();
   EXPECT_NEAR(e.stored_initial - e.stored, e.convection, 1e-6 * e.convection);
   EXPECT_NEAR(e.residual(), 0.0, 1e-6 * e.convection);
+  grip::test::record("layer model, convection decay", "energy residual / convection loss",
+                     e.residual() / e.convection, 1e-6);
 }
 
 TEST(SurfaceHeat, RoadConductanceAgainstExponentialDecay) {
@@ -261,9 +283,16 @@ TEST(SurfaceHeat, RoadConductanceAgainstExponentialDecay) {
     heat.advance_to(time);
     const double exact = 280 + 50 * std::exp(-time / tau);
     EXPECT_NEAR(heat.surface_temperature()[0], exact, 1e-5);
+    grip::test::record("layer model, road conductance decay",
+                       "error at t = " + std::to_string(time / tau).substr(0, 3) + " tau",
+                       heat.surface_temperature()[0] - exact, 1e-5)
+        .unit("K")
+        .note("the air's h_c = 1e4 must not act at contact nodes");
   }
   const auto e = heat.energy();
   EXPECT_NEAR(e.residual(), 0.0, 1e-6 * e.convection);
+  grip::test::record("layer model, road conductance decay", "energy residual / loss",
+                     e.residual() / e.convection, 1e-6);
 }
 
 // A non-uniform case that exercises every term: graded columns, a flux spot, half the nodes
@@ -322,6 +351,14 @@ TEST(SurfaceHeat, SolversAgreeAndEnergyCloses) {
                 e.stored, e.convection, e.residual());
     EXPECT_GT(e.convection, 0.0);
     EXPECT_NEAR(e.residual(), 0.0, 1e-6 * e.input) << solver;
+    grip::test::record("graded columns, moving flux, convection, lateral (10 syncs)",
+                       std::string("energy residual / input, ") + solver, e.residual() / e.input,
+                       1e-6);
+    grip::test::record("graded columns, moving flux, convection, lateral (10 syncs)",
+                       std::string("CVODE steps, ") + solver,
+                       double(st.steps), NAN)
+        .info()
+        .note(std::to_string(st.rhs_evals) + " RHS evaluations");
     double Tmax = 0;
     for (double T : Ts.back()) Tmax = std::max(Tmax, T - 293.15);
     EXPECT_GT(Tmax, 1.0);  // the test heats the surface noticeably
@@ -334,6 +371,13 @@ TEST(SurfaceHeat, SolversAgreeAndEnergyCloses) {
     d_spgmr = std::max(d_spgmr, std::abs(Ts[2][n] - Ts[0][n]));
   }
   std::printf("max |band - klu| = %.2e K, max |spgmr - klu| = %.2e K\n", d_band, d_spgmr);
+  grip::test::record("graded columns, moving flux, convection, lateral (10 syncs)",
+                     "max |band - klu|", d_band, 1e-4)
+      .unit("K")
+      .note("sum of the global time errors at rtol 1e-8");
+  grip::test::record("graded columns, moving flux, convection, lateral (10 syncs)",
+                     "max |spgmr - klu|", d_spgmr, 1e-4)
+      .unit("K");
 }
 
 TEST(SurfaceHeat, JacobianAndPreconditionerAreExact) {

@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "app/simulation.hpp"
+#include "tests/support/record.hpp"
 #include "tests/support/fields_reader.hpp"
 
 namespace {
@@ -75,6 +76,12 @@ TEST_P(Coulomb, MuEffEqualsMu0AndEnergyCloses) {
               GetParam().c_str(), steady_mean(r, "mu_eff"), r.final_value("energy_error"),
               r.max_energy_error);
   EXPECT_NEAR(steady_mean(r, "mu_eff"), 0.3, 0.005 * 0.3);
+  const std::string cs = "Coulomb sliding k = 0, 20 x 20 x 5 mm block, " + GetParam();
+  grip::test::record(cs, "mu_eff / mu0 - 1", steady_mean(r, "mu_eff") / 0.3 - 1, 0.005)
+      .note("every bottom node slides at the road speed");
+  grip::test::record(cs, "final energy error", r.final_value("energy_error"), 0.01)
+      .note("road work = friction + elastic stick energy");
+  grip::test::record(cs, "max energy error", r.max_energy_error, 0.01);
   // the road's work goes into friction (and the penalty / elastic-stick energy): 1% of the
   // largest energy (issue 3 point 5; measured 3e-4)
   EXPECT_LT(r.final_value("energy_error"), 0.01);
@@ -97,6 +104,10 @@ TEST(PressureDependence, RatioOfMuAtTwoUniformPressures) {
     EXPECT_NEAR(mu2 / mu1, std::pow(4.0, -k), 0.005 * std::pow(4.0, -k)) << area;
     // at p = p_ref (120 N on 4 cm^2 = 0.3 MPa) mu = mu0
     EXPECT_NEAR(mu1, 0.5, 0.005 * 0.5) << area;
+    const std::string cp = "uniform pressure 0.3 and 1.2 MPa, k = 0.2, " + area;
+    grip::test::record(cp, "(mu2/mu1) / 4^-0.2 - 1", mu2 / mu1 / std::pow(4.0, -k) - 1, 0.005)
+        .note("nu = 0, 1 mm layer: uniform pressure");
+    grip::test::record(cp, "mu1 / mu0 - 1 at p_ref", mu1 / 0.5 - 1, 0.005);
   }
 }
 
@@ -126,6 +137,9 @@ TEST(FrictionalEnergyDensity, IntegratesToTheDissipation) {
   EXPECT_GT(FD, 0.0);
   std::printf("  integral of the density %.12g J, frictional_dissipation %.12g J\n", integral, FD);
   EXPECT_NEAR(integral, FD, 1e-10 * FD);
+  grip::test::record("frictional energy density field", "integral / frictional_dissipation - 1",
+                     integral / FD - 1, 1e-10)
+      .note("rounding only");
 }
 
 }  // namespace

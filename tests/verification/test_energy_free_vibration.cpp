@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "app/simulation.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -110,6 +111,10 @@ TEST(EnergyFreeVibration, UndampedLoadedBlockConservesEnergy) {
       last[iK], last[iU], last[iW], err_max, 1e3 * t_worst, res.max_energy_error);
   EXPECT_LT(err_max, 5e-3);
   EXPECT_LT(res.max_energy_error, 5e-3);
+  const char* fv = "free vibration of a neo-Hookean block, no damping";
+  grip::test::record(fv, "max energy error from step 100", err_max, 5e-3)
+      .note("dt_safety 0.5; O(dt^2) in the high modes");
+  grip::test::record(fv, "periods covered", periods, 9.5).check("ge");
   // the kinetic energy is a large share of the total at some time after the ramp
   double kmax = 0;
   for (const auto& r : res.history)

@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "app/simulation.hpp"
+#include "tests/support/record.hpp"
 #include "tests/support/fields_reader.hpp"
 
 namespace {
@@ -71,6 +72,11 @@ TEST(Hertz, RigidCylinderOnPlaneStrainBlock) {
               a * 1e3, p0, a_fit * 1e3, 100 * (a_fit / a - 1), p_centre, 100 * (p_centre / p0 - 1));
   EXPECT_NEAR(a_fit, a, 0.03 * a);       // issue: half-width within 3 %
   EXPECT_NEAR(p_centre, p0, 0.05 * p0);  // issue: peak pressure within 5 %
+  const char* hz = "Hertz, rigid cylinder R = 50 mm on a plane-strain block";
+  grip::test::record(hz, "half-width a / a_Hertz - 1", a_fit / a - 1, 0.03)
+      .note("fit of p^2 = p0^2 (1 - x^2/a^2); 3 % (the issue)");
+  grip::test::record(hz, "peak pressure p(0) / p0 - 1", p_centre / p0 - 1, 0.05)
+      .note("5 % (the issue); finite block under a rigid plate");
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include <cstdio>
 
 #include "app/simulation.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -68,6 +69,12 @@ TEST(HourglassBending, HourglassEnergyIsSmallShareOfBendingEnergy) {
   EXPECT_GT(hg, 0.0);        // bending does engage the hourglass modes
   // 5 %: the brief's bound (measured 2.9 %)
   EXPECT_LT(hg / ie, 0.05);
+  const char* hb = "hourglass energy in bending, 20 x 2 x 2 reduced beam";
+  grip::test::record(hb, "hourglass / internal energy", hg / ie, 0.05)
+      .note("the brief's bound");
+  grip::test::record(hb, "|tip force| / Euler-Bernoulli", std::abs(R) / F_eb, NAN)
+      .info()
+      .note("2 elements through the thickness");
   EXPECT_LT(res.max_energy_error, 1e-2);
 }
 

@@ -40,8 +40,13 @@
 #include "mesh/mesh.hpp"
 #include "physics/element_block.hpp"
 #include "physics/tensor3.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
+
+const char* form_name(grip::Formulation f) {
+  return f == grip::Formulation::Reduced ? "reduced" : f == grip::Formulation::Full ? "full" : "fbar";
+}
 
 constexpr double kE = 1.0e6, kNu = 0.25;
 
@@ -165,6 +170,9 @@ TEST_P(Formulations, MacNealHarderPatch) {
   EXPECT_LT(worst, 1e-10 * fscale)
       << "interior nodes not in equilibrium under a linear field: the formulation fails the "
          "patch test (for Fbar see the note at the top of this file)";
+  const std::string mh = std::string("MacNeal-Harder distorted patch, ") + form_name(GetParam());
+  grip::test::record(mh, "max interior nodal force / corner force scale", worst / fscale, 1e-10)
+      .note("rounding of a linear field (~100 products per force)");
 
   // Equilibrium of the whole patch: the corner forces balance (sum f = 0), whatever the scale.
   for (int i = 0; i < 3; ++i) {
@@ -222,6 +230,8 @@ TEST_P(Formulations, MacNealHarderPatch) {
       "  element_fields vs P F^T/J: %.3g relative; vs the small-strain 2000/400: %.3g "
       "relative\n",
       dev_cauchy, dev_spec);
+  grip::test::record(mh, "element stress vs 2000 / 400 (relative to 2000)", dev_spec, 1e-10);
+  grip::test::record(mh, "strain energy / (sigma : eps / 2) - 1", r.strain_energy / w - 1, 1e-10);
 }
 
 // Companion of the Fbar note: on a mesh of parallelepipeds (a 3x3x3 box under an affine map)
@@ -264,6 +274,8 @@ TEST(MacNealHarder, AffineMeshInteriorEquilibriumAllFormulations) {
     ASSERT_EQ(interior, 8);
     ASSERT_GT(fscale, 10.0);
     EXPECT_LT(worst, 1e-10 * fscale) << "formulation " << int(form);
+    grip::test::record(std::string("affine 3^3 mesh, ") + form_name(form),
+                       "max interior nodal force / boundary force scale", worst / fscale, 1e-10);
   }
 }
 

@@ -39,6 +39,7 @@
 #include "common/error.hpp"
 #include "mesh/mesh.hpp"
 #include "physics/element_block.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -139,6 +140,11 @@ TEST(StableStep, FirstStepIsEdgeOverDilatationalSpeed) {
   // of nearly incompressible meshes need). 1e-12 relative: the same closed form evaluated in a
   // different order (2 J / |cof(F) Mc|, sqrt((K + 4/3 G)/rho)), rounding ~1e-16
   EXPECT_NEAR(res.dt_initial, 0.8 * dt_theory(), 1e-12 * dt_theory());
+  grip::test::record("stable step, uniform 6^3 cube mesh", "first step / (h/c_d)",
+                     res.dt_initial / dt_theory(), 1e-12)
+      .reference(0.8)
+      .note("estimate = kStepMargin 0.8 of L/c_d (theory.md); 1e-12: the same closed form "
+            "evaluated in a different order");
 }
 
 TEST(StableStep, AssembledMeshCriticalStepIsNearTheory) {
@@ -151,6 +157,10 @@ TEST(StableStep, AssembledMeshCriticalStepIsNearTheory) {
   // h/c_d to within 3 %, and never below it.
   EXPECT_GE(dt_crit, 0.9999 * dt_theory());
   EXPECT_LT(dt_crit, 1.03 * dt_theory());
+  grip::test::record("stable step, uniform 6^3 cube mesh", "power-iteration dt_crit / (h/c_d)",
+                     dt_crit / dt_theory(), 0.9999)
+      .upper(1.03)
+      .note("the finite constrained mesh sits a little below the lattice bound 2 c_d/h");
 }
 
 TEST(StableStep, StableBelowAndUnstableAboveTheCriticalStep) {
@@ -173,6 +183,9 @@ TEST(StableStep, StableBelowAndUnstableAboveTheCriticalStep) {
     // 1e-2 (the brief's bound; measured 2.5e-4): the O((omega dt)^2) error of the energy
     // measure in the high modes, bounded for a stable step
     EXPECT_LT(res.max_energy_error, 1e-2);
+    grip::test::record("stable step, uniform 6^3 cube mesh", "max energy error at 0.95 h/c_d",
+                       res.max_energy_error, 1e-2)
+        .note("2000 steps; O((omega dt)^2) error of the energy measure in the high modes");
     // bounded: the mechanical energy never exceeds the work put in by more than the same 1 %
     EXPECT_LT(emax, 1.01 * W);
   }
@@ -188,6 +201,10 @@ TEST(StableStep, StableBelowAndUnstableAboveTheCriticalStep) {
     }
     std::printf("  1.05 h/c_d: %s\n", failed ? what.c_str() : "no failure");
     EXPECT_TRUE(failed) << "1.05 h/c_d ran 2000 steps without a numerical failure";
+    grip::test::record("stable step, uniform 6^3 cube mesh", "run at 1.05 h/c_d fails (1 = yes)",
+                       failed ? 1.0 : 0.0, 0.0)
+        .reference(1.0)
+        .note(failed ? what : "no failure");
   }
 }
 
@@ -216,6 +233,10 @@ TEST(StableStep, UnstableGrowthIsThatOfTheHighestMode) {
       "rad/s (%.2g relative); KE step 24 / step 1: %.3g\n",
       g, w_obs, w_max, w_obs / w_max - 1, h[24][iK] / h[1][iK]);
   EXPECT_NEAR(w_obs, w_max, 1e-3 * w_max);
+  grip::test::record("stable step, uniform 6^3 cube mesh",
+                     "omega from the growth at 1.05 h/c_d vs power iteration (relative)",
+                     w_obs / w_max - 1, 1e-3)
+      .note("the mode that blows up is the highest one");
   EXPECT_GT(h[24][iK], 1e6 * h[1][iK]);
 }
 
@@ -239,6 +260,9 @@ TEST(StableStep, DefaultSafetyIsStableForRubberBlockWithFreeCorners) {
   grip::RunResult res;
   ASSERT_NO_THROW(res = run(s));
   EXPECT_LT(res.max_energy_error, 1e-2);
+  grip::test::record("stable step, rubber block K/G = 50 with free corners",
+                     "max energy error with the default dt_safety 0.9", res.max_energy_error, 1e-2)
+      .note("without the 0.8 margin this run blew up (dt_crit 0.856 of L/c_d)");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "tests/support/record.hpp"
 #include "thermal/thermal.hpp"
 
 namespace {
@@ -70,6 +71,13 @@ TEST(ThermalColumns, SemiInfiniteConstantFluxAndSwitchOff) {
       heat.advance_to(t);
       const double rise = heat.surface_temperature()[5] - 293.15;
       err[m].push_back(std::abs(rise / semi_infinite(q, t) - 1));
+      char quantity[64];
+      std::snprintf(quantity, sizeof quantity, "relative error of T_s at t = %.0e s", t);
+      grip::test::record("semi-infinite body, constant flux 1e5 W/m^2", quantity, err[m].back(),
+                         m == 1 ? 1e-3 : NAN)
+          .level("g - 1", gradings[m] - 1)
+          .check(m == 1 ? "le" : "info")
+          .note("reference 2q sqrt(kappa t/pi)/k [Carslaw & Jaeger 2.9]; error ~0.13 (g-1)^2");
       std::printf("g %.2f cells %3d t %.0e: T_s - T0 = %.6f K, exact %.6f K, rel. error %.2e\n",
                   gradings[m], cells[m], t, rise, semi_infinite(q, t), err[m].back());
       for (int n = 0; n < 16; ++n)  // uniform: every node the same to round-off
@@ -81,6 +89,12 @@ TEST(ThermalColumns, SemiInfiniteConstantFluxAndSwitchOff) {
     const double rate = std::log(err[0][i] / err[1][i]) / std::log(0.1 / 0.05);
     std::printf("order in (g - 1): %.2f\n", rate);
     EXPECT_GT(rate, 2 - 0.1);
+    const double times[3] = {1e-4, 1e-3, 1e-2};
+    char quantity[64];
+    std::snprintf(quantity, sizeof quantity, "order in (g - 1) at t = %.0e s", times[i]);
+    grip::test::record("semi-infinite body, constant flux 1e5 W/m^2", quantity, rate, 2 - 0.1)
+        .check("ge")
+        .order(rate);
   }
 
   // Switch-off at t0 = 2 ms: superposition of +q from 0 and -q from t0,
@@ -99,6 +113,11 @@ TEST(ThermalColumns, SemiInfiniteConstantFluxAndSwitchOff) {
     std::printf("switch-off t %.1e: T_s - T0 = %.6f K, exact %.6f K, error / peak %.2e\n", t, rise,
                 exact, std::abs(rise - exact) / peak);
     EXPECT_NEAR(rise, exact, 1e-3 * peak);
+    char quantity[64];
+    std::snprintf(quantity, sizeof quantity, "error / peak rise at t = %.1e s", t);
+    grip::test::record("semi-infinite body, flux switched off at 2 ms", quantity,
+                       std::abs(rise - exact) / peak, 1e-3)
+        .note("superposition (2q/k) sqrt(kappa/pi) (sqrt t - sqrt(t - t0)); g = 1.05");
   }
 }
 
@@ -142,12 +161,28 @@ TEST(ThermalColumns, InsulatedSlabAndSpatialOrder) {
       const double rate = std::log2(std::abs(err[m - 1][i] / err[m][i]));
       std::printf("  %5.2f", rate);
       EXPECT_GT(rate, 1.9) << "cells " << cells[m] << " Fo " << Fo[i];
+      char quantity[64];
+      std::snprintf(quantity, sizeof quantity, "order at Fo = %.1f, %d -> %d cells", Fo[i],
+                    cells[m - 1], cells[m]);
+      grip::test::record("insulated slab, uniform cells", quantity, rate, 1.9)
+          .check("ge")
+          .order(rate);
     }
     std::printf("\n");
   }
   // and the values themselves at 80 cells: second order with constant ~0.07 at Fo = 0.1 gives
   // 0.07 / 80^2 = 1.1e-5; asserted 2e-5 (and the same bound at later Fo, where it is smaller)
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(err[3][i], 0.0, 2e-5);
+  for (int i = 0; i < 3; ++i)
+    for (int m = 0; m < 4; ++m) {
+      char quantity[64];
+      std::snprintf(quantity, sizeof quantity, "|error of T_s| at Fo = %.1f (units qL/k)", Fo[i]);
+      grip::test::record("insulated slab, uniform cells", quantity, std::abs(err[m][i]),
+                         m == 3 ? 2e-5 : NAN)
+          .check(m == 3 ? "le" : "info")
+          .level("cells", cells[m])
+          .note("series Fo + 1/3 - (2/pi^2) sum exp(-n^2 pi^2 Fo)/n^2 [Carslaw & Jaeger 3.3]");
+    }
 }
 
 TEST(ThermalColumns, LateralSpreadingOfAGaussian) {
@@ -189,11 +224,25 @@ TEST(ThermalColumns, LateralSpreadingOfAGaussian) {
     // the energy is conserved (no flux, no loss): stored heat constant to 1e-6 relative
     const auto e = heat.energy();
     EXPECT_NEAR(e.stored, e.stored_initial, 1e-6 * e.stored_initial);
+    grip::test::record("lateral spreading of a Gaussian", "max nodal error", err[m], NAN)
+        .info()
+        .level("h", h)
+        .unit("K")
+        .note("exact A s0^2/s^2 exp(-r^2/(2 s^2)); peak rise 5 K");
+    char quantity[64];
+    std::snprintf(quantity, sizeof quantity, "stored heat change (relative), h = %.2f mm", h * 1e3);
+    grip::test::record("lateral spreading of a Gaussian", quantity,
+                       std::abs(e.stored / e.stored_initial - 1), 1e-6);
   }
   const double rate = std::log2(err[0] / err[1]);
   std::printf("lateral order: %.2f\n", rate);
   EXPECT_GT(rate, 2 - 0.1);
   EXPECT_LT(err[1], 0.01 * A);  // 1 % of the initial amplitude on the fine mesh
+  grip::test::record("lateral spreading of a Gaussian", "order in h", rate, 2 - 0.1)
+      .check("ge")
+      .order(rate);
+  grip::test::record("lateral spreading of a Gaussian", "max nodal error / A, h = 0.25 mm",
+                     err[1] / A, 0.01);
 }
 
 double grading_for_first_cell(double dz0, double D, int N) {
@@ -227,6 +276,11 @@ TEST(ThermalColumns, StiffColumnWithBdf) {
     std::printf("t %.0e: T_s - T0 = %.6f K, exact %.6f K, rel. error %.2e\n", time, rise,
                 semi_infinite(q, time), rise / semi_infinite(q, time) - 1);
     EXPECT_NEAR(rise / semi_infinite(q, time), 1.0, 2e-3);
+    char quantity[64];
+    std::snprintf(quantity, sizeof quantity, "relative error of T_s at t = %.0e s", time);
+    grip::test::record("stiff column, dz_0 = 1e-9 m, 120 cells", quantity,
+                       rise / semi_infinite(q, time) - 1, 2e-3)
+        .note("semi-infinite reference; (g - 1)^2 law gives 1.3e-3");
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -238,6 +292,20 @@ TEST(ThermalColumns, StiffColumnWithBdf) {
       t.grading, (4 * kappa / (dz0 * dz0)) / (kappa * std::pow(M_PI / (2 * D), 2)), st.steps,
       st.rhs_evals, st.jac_evals, wall, dt_explicit, 1e-2 / dt_explicit);
   EXPECT_LT(st.steps, 1000);
+  const char* stiff = "stiff column, dz_0 = 1e-9 m, 120 cells";
+  grip::test::record(stiff, "BDF steps to 10 ms", double(st.steps), 1000)
+      .note("rtol 1e-6; the step follows the accuracy of the smooth solution");
+  grip::test::record(stiff, "RHS evaluations", double(st.rhs_evals), NAN).info();
+  grip::test::record(stiff, "Jacobian evaluations", double(st.jac_evals), NAN).info();
+  grip::test::record(stiff, "CVODE wall time", wall, NAN).info().unit("s");
+  grip::test::record(stiff, "stiffness ratio", (4 * kappa / (dz0 * dz0)) /
+                                                   (kappa * std::pow(M_PI / (2 * D), 2)),
+                     NAN)
+      .info();
+  grip::test::record(stiff, "explicit Euler step bound rho c dz_0^2 / (2k)", dt_explicit, NAN)
+      .info()
+      .unit("s");
+  grip::test::record(stiff, "explicit Euler steps to 10 ms", 1e-2 / dt_explicit, NAN).info();
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "app/simulation.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -142,6 +143,10 @@ TEST(ThermalCoupling, SlidingBlockMatchesDuhamelOfItsOwnFlux) {
   std::printf("constant mu: mean contact temperature vs Duhamel of the run's flux: worst %.3e\n",
               worst);
   EXPECT_LT(worst, 1e-2);
+  const char* c1 = "thermal coupling, thin block sliding at 0.5 m/s, constant mu = 0.5";
+  grip::test::record(c1, "mean contact temperature vs Duhamel of the run's flux (t > 5 ms)",
+                     worst, 1e-2)
+      .note("column discretisation (dz/l)^2 below 1e-2, rtol 1e-6");
   // energy closure (linear multistep methods conserve the discrete energy, a linear invariant,
   // to the Newton tolerance): 1e-6 is far above round-off, far below any bookkeeping error
   const double D = r.final_value("frictional_dissipation");
@@ -151,6 +156,11 @@ TEST(ThermalCoupling, SlidingBlockMatchesDuhamelOfItsOwnFlux) {
   std::printf("energy closure: %.3e of %.4f J\n", closure, D);
   EXPECT_LT(std::abs(closure), 1e-6);
   EXPECT_NEAR(r.final_value("heat_to_road") / D, 1 - kBeta, 1e-12);
+  grip::test::record(c1, "energy closure (dissipation - stored - road - losses) / dissipation",
+                     std::abs(closure), 1e-6);
+  grip::test::record(c1, "road share of the heat", r.final_value("heat_to_road") / D, 1e-12)
+      .reference(1 - kBeta)
+      .note("effusivity partition 1 - beta");
 }
 
 TEST(ThermalCoupling, TemperatureDependentFrictionMatchesVolterraAndConvergesInTheInterval) {
@@ -172,6 +182,12 @@ TEST(ThermalCoupling, TemperatureDependentFrictionMatchesVolterraAndConvergesInT
     }
     err.push_back(worst);
     final_T.push_back(r.final_value("mean_contact_temperature"));
+    grip::test::record("thermal coupling, mu(T) wlf_savkoor",
+                       "T - T0 vs Volterra reference, worst relative over t > 5 ms", worst,
+                       dc == 1e-4 ? 2e-2 : NAN)
+        .check(dc == 1e-4 ? "le" : "info")
+        .level("coupling interval", dc)
+        .note("2 % (the issue) at the default interval 1e-4 s");
     std::printf(
         "coupling interval %.1e s: worst relative error of T - T0 over t > 5 ms %.3e, "
         "T(20 ms) - T0 = %.5f K (reference %.5f K)\n",
@@ -194,4 +210,19 @@ TEST(ThermalCoupling, TemperatureDependentFrictionMatchesVolterraAndConvergesInT
   EXPECT_LT(o1, 1.3);
   EXPECT_GT(o2, 0.8);
   EXPECT_LT(o2, 1.3);
+  for (int i = 0; i < 3; ++i)
+    grip::test::record("thermal coupling, mu(T) wlf_savkoor",
+                       "|T(20 ms) difference| as the interval halves", std::abs(final_T[i] - final_T[i + 1]), NAN)
+        .info()
+        .level("coupling interval", intervals[i + 1])
+        .unit("K");
+  grip::test::record("thermal coupling, mu(T) wlf_savkoor", "order in the interval, 4e-4..1e-4 s",
+                     o1, 0.8)
+      .upper(1.3)
+      .order(o1)
+      .note("first order: T of the previous sync in mu");
+  grip::test::record("thermal coupling, mu(T) wlf_savkoor", "order in the interval, 2e-4..5e-5 s",
+                     o2, 0.8)
+      .upper(1.3)
+      .order(o2);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "app/simulation.hpp"
+#include "tests/support/record.hpp"
 #include "common/error.hpp"
 
 namespace {
@@ -43,6 +44,13 @@ TEST(UniaxialPressure, StaticStrainAndReaction) {
   EXPECT_NEAR(r.final_value("strain_energy"), W, 5e-3 * W);
   // work of the load = strain energy + dissipated energy (balance to 0.5%)
   EXPECT_LT(r.final_value("energy_error"), 5e-3);
+  const char* up = "uniaxial stress under a follower pressure";
+  grip::test::record(up, "base reaction / (p A) - 1", r.final_value("reaction_base_z") / (p * A) - 1,
+                     5e-3)
+      .note("transient decayed to e^-15, linear kinematics at 1e-3");
+  grip::test::record(up, "strain energy / (V p^2/2E) - 1", r.final_value("strain_energy") / W - 1,
+                     5e-3);
+  grip::test::record(up, "energy error", r.final_value("energy_error"), 5e-3);
 }
 
 TEST(UniaxialPressure, RigidPlateReactionIsTheAppliedForce) {
@@ -67,6 +75,11 @@ TEST(UniaxialPressure, RigidPlateReactionIsTheAppliedForce) {
   EXPECT_DOUBLE_EQ(r.final_value("reaction_plate_z"), -0.1);  // free component: applied force
   EXPECT_NEAR(r.final_value("displacement_plate_z"), -1e-5, 5e-3 * 1e-5);
   EXPECT_LT(r.final_value("energy_error"), 5e-3);
+  const char* rp = "uniaxial stress under a rigid plate";
+  grip::test::record(rp, "base reaction / F - 1", r.final_value("reaction_base_z") / 0.1 - 1, 5e-3);
+  grip::test::record(rp, "plate displacement / (F L / EA) - 1",
+                     r.final_value("displacement_plate_z") / -1e-5 - 1, 5e-3);
+  grip::test::record(rp, "energy error", r.final_value("energy_error"), 5e-3);
 }
 
 TEST(Constraints, PlateNodesCannotCarryAnotherMotion) {

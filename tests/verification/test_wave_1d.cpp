@@ -24,6 +24,7 @@
 #include <cstdio>
 
 #include "app/simulation.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -78,6 +79,9 @@ TEST(Wave1D, DrivenEndForceAndReflectionTime) {
   std::printf("  plateau reaction: mean %.6g N (exact %.6g N, %+.3f %%), range [%.6g, %.6g] N\n",
               Rmean, R0, 100 * (Rmean / R0 - 1), rmin, rmax);
   EXPECT_NEAR(Rmean, R0, 0.02 * R0);
+  const char* wave = "1-D wave in a bar, 100 cells, c = 100 m/s";
+  grip::test::record(wave, "plateau reaction / (rho c A v0) - 1", Rmean / R0 - 1, 0.02)
+      .note("Gibbs ripple of the front damped by bulk viscosity; mean is Rankine-Hugoniot");
   // input power R v0 (the quantity the brief asks for): same relative error as R
   EXPECT_NEAR(Rmean * kV0, R0 * kV0, 0.02 * R0 * kV0);
 
@@ -90,6 +94,7 @@ TEST(Wave1D, DrivenEndForceAndReflectionTime) {
   std::printf("  external work at t = %.4g s: %.6g J (exact %.6g J, %+.3f %%)\n", t18, W18, Wex,
               100 * (W18 / Wex - 1));
   EXPECT_NEAR(W18, Wex, 0.02 * Wex);
+  grip::test::record(wave, "external work at 1.8 L/c / (rho c A v0^2 t) - 1", W18 / Wex - 1, 0.02);
 
   // (b) the reaction crosses zero when the reflected front is back: first sign change after
   // 1.5 T, linearly interpolated between the two history rows around it.
@@ -109,6 +114,9 @@ TEST(Wave1D, DrivenEndForceAndReflectionTime) {
   // (history every step, dt ~ 0.85 h/c), far inside the tolerance; a wrong wave speed (mass or
   // stiffness error) of more than 2 % would fail.
   EXPECT_NEAR(t_cross, 2 * T, 0.02 * 2 * T);
+  grip::test::record(wave, "return time of the reflected front / (2L/c) - 1", t_cross / (2 * T) - 1,
+                     0.02)
+      .note("2 % of 2L/c = 4 cells of travel");
 
   // after the return: tension, R -> -rho c A v0 (mean over 2.2 T < t < 2.5 T; 5 %: a shorter
   // window right behind a front, where the ripple is largest)
@@ -119,12 +127,15 @@ TEST(Wave1D, DrivenEndForceAndReflectionTime) {
   ASSERT_GT(n2, 10);
   std::printf("  reaction after the return: mean %.6g N (exact %.6g N)\n", s2 / n2, -R0);
   EXPECT_NEAR(s2 / n2, -R0, 0.05 * R0);
+  grip::test::record(wave, "reaction after the return / (-rho c A v0) - 1", s2 / n2 / -R0 - 1,
+                     0.05);
 
   // energy balance of the run (the history's own check): KE + IE + D - W stays at zero
   const auto& last = res.history.back();
   std::printf("  final: KE %.4g J, IE %.4g J, D_visc %.4g J, W %.4g J, max energy error %.3g\n",
               last[iK], last[iU], last[iD], last[iW], res.max_energy_error);
   EXPECT_LT(res.max_energy_error, 1e-2);
+  grip::test::record(wave, "max energy error", res.max_energy_error, 1e-2);
 }
 
 }  // namespace
