@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 namespace grip {
 
@@ -267,6 +268,19 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
     }
   }
   return tot;
+}
+
+void ContactPair::save_state(std::vector<double>& buf) const {
+  for (const auto* v : {&se_, &ft_, &stick_, &energy_}) buf.insert(buf.end(), v->begin(), v->end());
+}
+
+void ContactPair::load_state(const std::vector<double>& buf, size_t& pos) {
+  for (auto* v : {&se_, &ft_, &stick_, &energy_}) {
+    if (pos + v->size() > buf.size())
+      throw std::runtime_error("checkpoint: contact state truncated");
+    std::copy(buf.begin() + pos, buf.begin() + pos + v->size(), v->begin());
+    pos += v->size();
+  }
 }
 
 }  // namespace grip

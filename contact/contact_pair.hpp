@@ -84,6 +84,11 @@ class ContactPair {
   const std::vector<double>& reference_area() const { return A0_; }
   const std::vector<double>& dissipated() const { return energy_; }
   bool owned(int s) const { return node_[s] < num_owned_; }
+  /// Checkpoint: the state that carries from one step to the next (elastic slip, last
+  /// tangential force, elastic-stick energy, dissipated energy), appended to / read from `buf`.
+  void save_state(std::vector<double>& buf) const;
+  /// Reads what save_state wrote, starting at buf[pos]; advances pos.
+  void load_state(const std::vector<double>& buf, size_t& pos);
   /// wall time spent in the nodal areas (nodal and, when used, PCAM) of the steps, s
   double area_seconds() const { return area_seconds_; }
 

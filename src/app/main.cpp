@@ -54,6 +54,10 @@ int main(int argc, char** argv) {
   run->add_option("FILE", file, "Scene file (YAML)")->required();
   run->add_option("--set", sets, "Override a key: --set scene.mesh.cells=[16,16,8]");
   run->add_option("--output", output, "Output directory (overrides scene.output.directory)");
+  std::string restart;
+  run->add_option(
+      "--restart", restart,
+      "Continue from the last checkpoint in this directory (output.checkpoint_interval)");
   auto* check = app.add_subcommand("check", "Validate a scene and print it resolved");
   check->add_option("FILE", file, "Scene file (YAML)")->required();
   check->add_option("--set", sets, "Override a key");
@@ -120,26 +124,27 @@ int main(int argc, char** argv) {
     opt.scene_dir = std::filesystem::path(file).parent_path().string();
     if (opt.scene_dir.empty()) opt.scene_dir = ".";
     opt.progress = isatty(STDERR_FILENO);
+    opt.restart_dir = restart;
     const grip::RunResult r = grip::run_scene(scene, opt);
-    if (root)
-      fmt::print(stderr,
-                 "grip: {} steps in {:.2f} s on {} rank{}, max energy error {:.2e}; output in {}\n",
-                 r.steps, r.wall_time_s, r.ranks, r.ranks > 1 ? "s" : "", r.max_energy_error, dir);
     if (root) {
-      // the run's error indicators beside its run time (also in summary.json "indicators")
-      std::string line = fmt::format(
-          "grip: penetration {:.2e} of face length, hourglass {:.2f} % "
-          "of internal energy",
-          r.max_penetration, 100 * r.max_hourglass_share);
+      // one closing line: the run time and the run's own error indicators beside it (also in
+      // summary.json "indicators", with the wall time per component in "timers")
+      std::string ind = fmt::format("penetration {:.2e} of face length, hourglass {:.2f} %",
+                                    r.max_penetration, 100 * r.max_hourglass_share);
       if (!r.thermal.empty())
-        line += fmt::format(", CVODE local error {:.2e}, coupling lag {:.2e}",
-                            r.thermal.at("est_local_error").get<double>(),
-                            r.thermal.at("coupling_lag").get<double>());
+        ind += fmt::format(", CVODE local error {:.2e}, coupling lag {:.2e}",
+                           r.thermal.at("est_local_error").get<double>(),
+                           r.thermal.at("coupling_lag").get<double>());
       std::string times;
       for (const auto& [k, v] : r.timers.items())
-        times += fmt::format("{}{} {:.2f} s", times.empty() ? "" : ", ", k.substr(0, k.size() - 2),
-                             v.get<double>());
-      fmt::print(stderr, "{}\ngrip: wall time: {}\n", line, times);
+        if (k == "elements_s" || k == "contact_s" || k == "thermal_s" || k == "output_s")
+          times += fmt::format("{}{} {:.2f}", times.empty() ? "" : ", ", k.substr(0, k.size() - 2),
+                               v.get<double>());
+      fmt::print(stderr,
+                 "grip: {} steps in {:.2f} s ({} s) on {} rank{}, max energy error {:.2e}, {}; "
+                 "output in {}\n",
+                 r.steps, r.wall_time_s, times, r.ranks, r.ranks > 1 ? "s" : "", r.max_energy_error,
+                 ind, dir);
     }
     return 0;
   } catch (const grip::InputError& e) {

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "app/thermal_coupling.hpp"
@@ -669,17 +670,6 @@ RunResult Simulation::run() {
       res.columns.push_back(fmt::format("displacement_{}_{}", p.name, kXYZ[d]));
   }
   if (thermal_) res.columns.push_back("heat_losses");
-  if (opt_.write_files && root) {
-    std::filesystem::create_directories(out_dir_);
-    history_ = std::make_unique<HistoryWriter>(out_dir_ + "/history.csv", res.columns);
-    fields_ = std::make_unique<FieldsWriter>(out_dir_, mesh_.x0, mesh_.hex);
-    // a run killed from here on leaves a summary that says it never finished
-    write_summary(out_dir_, {{"status", "running"}, {"ranks", ex_->size()}, {"scene", scene_}});
-  }
-  // the global mesh has served (partition, output mesh); its sets and surfaces stay for messages
-  mesh_.x0 = {};
-  mesh_.hex = {};
-
   const int n_own = lm_.num_owned;
   double W_ext = 0, D_visc = 0;  // accumulated to t(n) - (second halves are added after)
   double E0 = 0;
@@ -688,10 +678,154 @@ RunResult Simulation::run() {
   double next_hist = 0, next_field = 0, next_sync = 0;
   bool warned_dt = false;
   double dt_min = 1e300, dt_max = 0;
+
+  // Checkpoints (output.checkpoint_interval): the state at the top of a step, one file per
+  // rank, written to a temporary and renamed; --restart loads it and continues the loop, so
+  // that the restarted run repeats the uninterrupted one bit for bit (docs/theory.md).
+  const double ckpt_int = out.at("checkpoint_interval");
+  const bool restart = !opt_.restart_dir.empty();
+  if (thermal_ && (ckpt_int > 0 || restart))
+    throw InputError(
+        "scene.output.checkpoint_interval: checkpoint/restart of scenes with the thermal model "
+        "is not available yet");
+  const int ncs = 23;  // scalars in a checkpoint
+  auto ckpt_path = [&](const std::string& dir) {
+    return fmt::format("{}/checkpoint/rank_{}_of_{}.bin", dir, ex_->rank(), ex_->size());
+  };
+  auto pack = [&]() {
+    std::vector<double> b = {7.3e7,
+                             double(ex_->size()),
+                             double(lm_.num_local()),
+                             double(plates_.size()),
+                             t_,
+                             double(step_),
+                             dt_prev,
+                             W_ext,
+                             D_visc,
+                             FD,
+                             E0,
+                             next_hist,
+                             next_field,
+                             next_sync,
+                             dt_min,
+                             dt_max,
+                             res.max_energy_error,
+                             res.max_penetration,
+                             res.max_hourglass_share,
+                             res.dt_initial,
+                             double(res.dt_element),
+                             warned_dt ? 1.0 : 0.0,
+                             0.0};
+    b.insert(b.end(), u_.begin(), u_.end());
+    b.insert(b.end(), v_.begin(), v_.end());
+    for (const auto& p : plates_) {
+      b.insert(b.end(), p.u, p.u + 3);
+      b.insert(b.end(), p.v, p.v + 3);
+      b.insert(b.end(), p.v_prev, p.v_prev + 3);
+      b.insert(b.end(), p.reaction, p.reaction + 3);
+    }
+    if (contact_) contact_->save_state(b);
+    return b;
+  };
+  int start_step = 0;
+  double t_ckpt = 0;
+  if (restart) {
+    const std::string f = ckpt_path(opt_.restart_dir);
+    std::ifstream in(f, std::ios::binary);
+    if (!in)
+      throw InputError(fmt::format("--restart {}: no checkpoint for rank {} of {} ({})",
+                                   opt_.restart_dir, ex_->rank(), ex_->size(), f));
+    std::vector<double> b;
+    in.seekg(0, std::ios::end);
+    const auto bytes = static_cast<size_t>(in.tellg());
+    in.seekg(0);
+    b.resize(bytes / sizeof(double));
+    in.read(reinterpret_cast<char*>(b.data()),
+            static_cast<std::streamsize>(b.size() * sizeof(double)));
+    if (b.size() < size_t(ncs) || b[0] != 7.3e7 || b[1] != ex_->size() || b[2] != lm_.num_local() ||
+        b[3] != double(plates_.size()))
+      throw InputError(
+          fmt::format("--restart {}: the checkpoint does not belong to this scene on "
+                      "{} rank(s)",
+                      opt_.restart_dir, ex_->size()));
+    t_ = b[4];
+    start_step = static_cast<int>(b[5]);
+    dt_prev = b[6];
+    W_ext = b[7];
+    D_visc = b[8];
+    FD = b[9];
+    E0 = b[10];
+    next_hist = b[11];
+    next_field = b[12];
+    next_sync = b[13];
+    dt_min = b[14];
+    dt_max = b[15];
+    res.max_energy_error = b[16];
+    res.max_penetration = b[17];
+    res.max_hourglass_share = b[18];
+    res.dt_initial = b[19];
+    res.dt_element = static_cast<long long>(b[20]);
+    warned_dt = b[21] != 0;
+    size_t pos = ncs;
+    const size_t n3 = u_.size();
+    if (b.size() < pos + 2 * n3 + 12 * plates_.size())
+      throw InputError(fmt::format("--restart {}: checkpoint truncated", opt_.restart_dir));
+    std::copy(b.begin() + pos, b.begin() + pos + n3, u_.begin());
+    pos += n3;
+    std::copy(b.begin() + pos, b.begin() + pos + n3, v_.begin());
+    pos += n3;
+    for (auto& p : plates_) {
+      for (double* a : {p.u, p.v, p.v_prev, p.reaction}) {
+        std::copy(b.begin() + pos, b.begin() + pos + 3, a);
+        pos += 3;
+      }
+    }
+    if (contact_) contact_->load_state(b, pos);
+    t_ckpt = t_;
+  }
+  const double t_start = t_;
+  double next_ckpt = ckpt_int > 0 ? t_start + ckpt_int : 1e300;
+
+  if (opt_.write_files && root) {
+    // on restart, the rows before the checkpoint come from the restart directory's history
+    std::vector<std::string> old_rows;
+    if (restart) {
+      std::ifstream h(opt_.restart_dir + "/history.csv");
+      std::string line;
+      std::getline(h, line);  // header
+      while (std::getline(h, line)) {
+        if (line.empty()) continue;
+        if (std::stod(line.substr(0, line.find(','))) < t_ckpt * (1 - 1e-12))
+          old_rows.push_back(line);
+      }
+    }
+    std::filesystem::create_directories(out_dir_);
+    history_ = std::make_unique<HistoryWriter>(out_dir_ + "/history.csv", res.columns);
+    for (const auto& l : old_rows) history_->write_raw_row(l);
+    fields_ = std::make_unique<FieldsWriter>(out_dir_, mesh_.x0, mesh_.hex);
+    // a run killed from here on leaves a summary that says it never finished
+    write_summary(out_dir_, {{"status", "running"}, {"ranks", ex_->size()}, {"scene", scene_}});
+  }
+  // the global mesh has served (partition, output mesh); its sets and surfaces stay for messages
+  mesh_.x0 = {};
+  mesh_.hex = {};
   auto last_progress = wall0;
 
-  for (step_ = 0;; ++step_) {
+  for (step_ = start_step;; ++step_) {
     const bool final = t_ >= t_end * (1 - 1e-12);
+    if (ckpt_int > 0 && !final && step_ > start_step && t_ >= next_ckpt - 1e-9 * ckpt_int) {
+      // the state at the top of this step: what the loop below starts from
+      const std::vector<double> b = pack();
+      const std::string f = ckpt_path(out_dir_);
+      std::filesystem::create_directories(std::filesystem::path(f).parent_path());
+      {
+        std::ofstream o(f + ".tmp", std::ios::binary | std::ios::trunc);
+        o.write(reinterpret_cast<const char*>(b.data()),
+                static_cast<std::streamsize>(b.size() * sizeof(double)));
+      }
+      std::filesystem::rename(f + ".tmp", f);
+      while (next_ckpt <= t_ + 1e-9 * ckpt_int) next_ckpt += ckpt_int;
+    }
     const bool hist = final || t_ >= next_hist - 1e-9 * h_int;
     const bool frame = final || t_ >= next_field - 1e-9 * f_int;
     compute_forces(hist);

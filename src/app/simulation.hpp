@@ -16,6 +16,7 @@ struct RunOptions {
   bool progress = false;        ///< progress line on stderr
   bool write_files = true;      ///< false: keep the history in memory only (tests)
   bool serial = false;          ///< run on this process alone, even inside an MPI job (tests)
+  std::string restart_dir;      ///< continue from the last checkpoint in this directory
 };
 
 /// Outcome of a run. History rows are kept in memory too, for tests and studies.

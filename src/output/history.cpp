@@ -54,4 +54,10 @@ void HistoryWriter::write_row(const std::vector<double>& v) {
   std::fflush(file_);
 }
 
+void HistoryWriter::write_raw_row(const std::string& line) {
+  std::fputs(line.c_str(), file_);
+  std::fputc('\n', file_);
+  std::fflush(file_);
+}
+
 }  // namespace grip

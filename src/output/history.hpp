@@ -14,6 +14,8 @@ class HistoryWriter {
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;
   void write_row(const std::vector<double>& values);
+  /// A row as text, written as it is (the rows a restart copies from the interrupted run).
+  void write_raw_row(const std::string& line);
 
  private:
   std::FILE* file_ = nullptr;

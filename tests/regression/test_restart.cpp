@@ -1,0 +1,79 @@
+// Requirement (DESIGN 6): with output.checkpoint_interval a run writes checkpoints; a run
+// restarted from the last one continues to time.end and gives the same result as the run that
+// was never interrupted. Scene: the seed's sliding block (rigid plate, contact with friction
+// and PCAM, damping), checkpoints every 2 ms over 6 ms; the restart must repeat the history of
+// the uninterrupted run bit for bit (the checkpoint holds the whole state at the top of a
+// step: positions, velocities, the plate, the contact's elastic slip and energies, the energy
+// accumulators and the output clocks).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/simulation.hpp"
+#include "common/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kDir = fs::path(GRIP_BINARY_DIR) / "test_tmp" / "restart";
+
+grip::Json scene() {
+  grip::Json s =
+      grip::read_scene_file(std::string(GRIP_SOURCE_DIR) + "/inputs/paper/block_sliding.yaml");
+  s["time"]["end"] = 0.006;
+  s["output"]["checkpoint_interval"] = 0.002;
+  s["output"]["history_interval"] = 1e-4;
+  return grip::resolve_scene(s);
+}
+
+std::vector<std::string> lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> out;
+  std::string l;
+  while (std::getline(in, l)) out.push_back(l);
+  return out;
+}
+
+}  // namespace
+
+TEST(Restart, ContinuesBitForBit) {
+  fs::remove_all(kDir);
+  grip::RunOptions full;
+  full.output_dir = (kDir / "full").string();
+  const grip::RunResult a = grip::run_scene(scene(), full);
+  ASSERT_TRUE(fs::exists(kDir / "full" / "checkpoint" / "rank_0_of_1.bin"));
+  // the checkpoint holds the state of the last checkpoint time (4 ms): restart from a copy
+  fs::copy(kDir / "full", kDir / "from", fs::copy_options::recursive);
+  grip::RunOptions re;
+  re.output_dir = (kDir / "re").string();
+  re.restart_dir = (kDir / "from").string();
+  const grip::RunResult b = grip::run_scene(scene(), re);
+  EXPECT_LT(b.steps, a.steps + 1);
+  EXPECT_EQ(b.steps, a.steps);  // the step counter continues
+  // history.csv of the restarted run: the rows before the checkpoint copied, the rest computed
+  const auto la = lines(kDir / "full" / "history.csv"), lb = lines(kDir / "re" / "history.csv");
+  ASSERT_EQ(la.size(), lb.size());
+  for (size_t i = 0; i < la.size(); ++i) EXPECT_EQ(la[i], lb[i]) << "row " << i;
+  // the computed part, in memory: only rows after the checkpoint, equal to the full run's tail
+  ASSERT_FALSE(b.history.empty());
+  EXPECT_GT(b.history.front()[0], 0.0039);
+  const auto& last_a = a.history.back();
+  const auto& last_b = b.history.back();
+  for (size_t c = 0; c < last_a.size(); ++c) EXPECT_EQ(last_a[c], last_b[c]) << a.columns[c];
+  EXPECT_GT(a.final_value("friction_force_x"), 10.0);  // not vacuous: the block slides
+}
+
+TEST(Restart, MissingCheckpointIsAnInputError) {
+  grip::RunOptions re;
+  re.write_files = false;
+  re.restart_dir = (kDir / "nowhere").string();
+  try {
+    grip::run_scene(scene(), re);
+    ADD_FAILURE() << "no error";
+  } catch (const grip::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no checkpoint for rank 0 of 1"), std::string::npos)
+        << e.what();
+  }
+}
