@@ -204,6 +204,32 @@ void SurfaceHeat::set_temperature(const double* T_node) {
   update_surface_temperature();
 }
 
+void SurfaceHeat::save_state(std::vector<double>& buf) const {
+  const int64_t N = cvode_->size();
+  buf.push_back(cvode_->time());
+  buf.push_back(static_cast<double>(N));
+  buf.insert(buf.end(), cvode_->state(), cvode_->state() + N);
+  for (const auto* v : {&q_, &h_, &Ta_, &input_, &E_initial_})
+    buf.insert(buf.end(), v->begin(), v->end());
+}
+
+void SurfaceHeat::load_state(const std::vector<double>& buf, std::size_t& pos) {
+  const int64_t N = cvode_->size();
+  if (pos + 2 > buf.size() || buf[pos + 1] != static_cast<double>(N) ||
+      pos + 2 + N + 5 * std::size_t(n_owned_) > buf.size())
+    throw std::runtime_error("checkpoint: thermal state does not match the scene");
+  const double t = buf[pos];
+  pos += 2;
+  std::vector<double> y(buf.begin() + pos, buf.begin() + pos + N);
+  pos += N;
+  for (auto* v : {&q_, &h_, &Ta_, &input_, &E_initial_}) {
+    std::copy(buf.begin() + pos, buf.begin() + pos + v->size(), v->begin());
+    pos += v->size();
+  }
+  cvode_->reinit(t, y.data());
+  update_surface_temperature();
+}
+
 double SurfaceHeat::cell_temperature(int n, int j) const {
   return cvode_->state()[pos_[n] * nc_ + j];
 }

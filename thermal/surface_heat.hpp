@@ -121,6 +121,11 @@ class SurfaceHeat : public OdeSystem {
   /// input and losses zero.
   void set_temperature(const double* T_node);
 
+  /// Checkpoint: time, unknowns, forcing and energy bookkeeping appended to `buf`; load_state
+  /// restores them (CVODE restarts from that state, as it does at every change of forcing).
+  void save_state(std::vector<double>& buf) const;
+  void load_state(const std::vector<double>& buf, std::size_t& pos);
+
   double time() const { return cvode_->time(); }
   int num_owned() const { return n_owned_; }
   const double* surface_temperature() const { return Ts_.data(); }    ///< n_owned, K

@@ -684,10 +684,6 @@ RunResult Simulation::run() {
   // that the restarted run repeats the uninterrupted one bit for bit (docs/theory.md).
   const double ckpt_int = out.at("checkpoint_interval");
   const bool restart = !opt_.restart_dir.empty();
-  if (thermal_ && (ckpt_int > 0 || restart))
-    throw InputError(
-        "scene.output.checkpoint_interval: checkpoint/restart of scenes with the thermal model "
-        "is not available yet");
   const int ncs = 23;  // scalars in a checkpoint
   auto ckpt_path = [&](const std::string& dir) {
     return fmt::format("{}/checkpoint/rank_{}_of_{}.bin", dir, ex_->rank(), ex_->size());
@@ -725,6 +721,7 @@ RunResult Simulation::run() {
       b.insert(b.end(), p.reaction, p.reaction + 3);
     }
     if (contact_) contact_->save_state(b);
+    if (thermal_) thermal_->save_state(b);
     return b;
   };
   int start_step = 0;
@@ -781,6 +778,7 @@ RunResult Simulation::run() {
       }
     }
     if (contact_) contact_->load_state(b, pos);
+    if (thermal_) thermal_->load_state(b, pos, T_node_.data());
     t_ckpt = t_;
   }
   const double t_start = t_;

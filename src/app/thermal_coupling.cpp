@@ -208,6 +208,34 @@ void ThermalCoupling::sync(double t, const ContactPair& contact, double* T_node)
   wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
 }
 
+void ThermalCoupling::save_state(std::vector<double>& buf) const {
+  buf.insert(buf.end(), {t_last_, double(syncs_), P_last_, max_lag_, sum_lag_, double(n_lag_),
+                         totals_.dissipation, totals_.heat_into_body, totals_.heat_to_road,
+                         totals_.losses, totals_.input, wall_});
+  buf.insert(buf.end(), last_E_.begin(), last_E_.end());
+  heat_->save_state(buf);
+}
+
+void ThermalCoupling::load_state(const std::vector<double>& buf, std::size_t& pos, double* T_node) {
+  if (pos + 12 + last_E_.size() > buf.size())
+    throw std::runtime_error("checkpoint: coupling state truncated");
+  const double* b = buf.data() + pos;
+  t_last_ = b[0];
+  syncs_ = static_cast<long>(b[1]);
+  P_last_ = b[2];
+  max_lag_ = b[3];
+  sum_lag_ = b[4];
+  n_lag_ = static_cast<long>(b[5]);
+  totals_ = {b[6], b[7], b[8], b[9], b[10]};
+  wall_ = b[11];
+  pos += 12;
+  std::copy(buf.begin() + pos, buf.begin() + pos + last_E_.size(), last_E_.begin());
+  pos += last_E_.size();
+  heat_->load_state(buf, pos);
+  const double* Ts = heat_->surface_temperature();
+  for (int k = 0; k < n_owned_; ++k) T_node[mesh_node_[k]] = Ts[k];
+}
+
 Json ThermalCoupling::stats() const {
   const thermal::CvodeStats s = heat_->stats();
   const ThermalTotals& T = totals_;

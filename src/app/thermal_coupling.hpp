@@ -60,6 +60,9 @@ class ThermalCoupling {
   /// surface temperatures into T_node (local mesh nodes; owned slave nodes are set).
   void sync(double t, const ContactPair& contact, double* T_node);
   const ThermalTotals& totals() const { return totals_; }
+  /// Checkpoint of the coupling and the thermal model; load_state also sets T_node.
+  void save_state(std::vector<double>& buf) const;
+  void load_state(const std::vector<double>& buf, std::size_t& pos, double* T_node);
   /// CVODE statistics, the solver used, the energy closure and the wall time.
   Json stats() const;
   double wall_time() const { return wall_; }

@@ -4,7 +4,8 @@
 // and PCAM, damping), checkpoints every 2 ms over 6 ms; the restart must repeat the history of
 // the uninterrupted run bit for bit (the checkpoint holds the whole state at the top of a
 // step: positions, velocities, the plate, the contact's elastic slip and energies, the energy
-// accumulators and the output clocks).
+// accumulators and the output clocks; with the thermal model also CVODE's unknowns, the forcing
+// and the energy bookkeeping of the last sync).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -19,9 +20,8 @@ namespace {
 
 const fs::path kDir = fs::path(GRIP_BINARY_DIR) / "test_tmp" / "restart";
 
-grip::Json scene() {
-  grip::Json s =
-      grip::read_scene_file(std::string(GRIP_SOURCE_DIR) + "/inputs/paper/block_sliding.yaml");
+grip::Json scene(const std::string& file = "/inputs/paper/block_sliding.yaml") {
+  grip::Json s = grip::read_scene_file(std::string(GRIP_SOURCE_DIR) + file);
   s["time"]["end"] = 0.006;
   s["output"]["checkpoint_interval"] = 0.002;
   s["output"]["history_interval"] = 1e-4;
@@ -38,8 +38,33 @@ std::vector<std::string> lines(const fs::path& p) {
 
 }  // namespace
 
+void restart_matches(const std::string& file, const fs::path& dir) {
+  fs::remove_all(dir);
+  grip::RunOptions full;
+  full.output_dir = (dir / "full").string();
+  const grip::RunResult a = grip::run_scene(scene(file), full);
+  ASSERT_TRUE(fs::exists(dir / "full" / "checkpoint" / "rank_0_of_1.bin"));
+  fs::copy(dir / "full", dir / "from", fs::copy_options::recursive);
+  grip::RunOptions re;
+  re.output_dir = (dir / "re").string();
+  re.restart_dir = (dir / "from").string();
+  const grip::RunResult b = grip::run_scene(scene(file), re);
+  EXPECT_EQ(b.steps, a.steps);
+  const auto la = lines(dir / "full" / "history.csv"), lb = lines(dir / "re" / "history.csv");
+  ASSERT_EQ(la.size(), lb.size());
+  for (size_t i = 0; i < la.size(); ++i) EXPECT_EQ(la[i], lb[i]) << "row " << i;
+}
+
+TEST(Restart, ThermalSceneContinuesBitForBit) {
+  // the heated strip: CVODE restarts at every change of the forcing, so a restart from the
+  // checkpointed unknowns at the last sync repeats the uninterrupted run exactly
+  restart_matches("/inputs/studies/scenes/heated_strip.yaml", kDir / "thermal");
+}
+
 TEST(Restart, ContinuesBitForBit) {
-  fs::remove_all(kDir);
+  fs::remove_all(kDir / "full");
+  fs::remove_all(kDir / "from");
+  fs::remove_all(kDir / "re");
   grip::RunOptions full;
   full.output_dir = (kDir / "full").string();
   const grip::RunResult a = grip::run_scene(scene(), full);
