@@ -36,6 +36,7 @@
 
 #include "mesh/mesh.hpp"
 #include "physics/element_block.hpp"
+#include "tests/support/power_iteration.hpp"
 #include "tests/support/record.hpp"
 
 namespace {
@@ -70,43 +71,13 @@ Measured measure(const Case& c, grip::Formulation form) {
   std::vector<double> mass(n, 0.0);
   block.add_lumped_mass(mass.data());
   std::vector<char> fixed(3 * n, 0);
-  for (int a : c.mesh.node_sets.at("bottom")) fixed[3 * a] = fixed[3 * a + 1] = fixed[3 * a + 2] = 1;
-  std::vector<double> u(3 * n), v(3 * n, 0.0), f(3 * n);
-  unsigned seed = 12345;  // fixed LCG start vector: reproducible
-  for (double& x : u) {
-    seed = seed * 1664525u + 1013904223u;
-    x = (seed >> 8) / double(1u << 24) - 0.5;
-  }
-  const double eps = 1e-9 * c.h;
-  double lam = 0, lam_checkpoint = 0;
-  int it = 0;
-  double change = 1;
-  for (; it < 10000; ++it) {
-    double nrm = 0;
-    for (int i = 0; i < 3 * n; ++i) {
-      if (fixed[i]) u[i] = 0;
-      nrm += mass[i / 3] * u[i] * u[i];
-    }
-    nrm = std::sqrt(nrm);
-    for (double& x : u) x *= eps / nrm;
-    std::fill(f.begin(), f.end(), 0.0);
-    block.internal_forces(u.data(), v.data(), f.data(), false);  // f = -K u
-    double q = 0;
-    for (int i = 0; i < 3 * n; ++i) {
-      const double w = fixed[i] ? 0.0 : -f[i] / mass[i / 3];  // M^-1 K u
-      q += mass[i / 3] * u[i] * w;
-      u[i] = w;
-    }
-    lam = q / (eps * eps);
-    if (it % 500 == 499) {
-      change = std::abs(lam - lam_checkpoint) / lam;
-      if (change < 1e-7) break;
-      lam_checkpoint = lam;
-    }
-  }
+  for (int a : c.mesh.node_sets.at("bottom"))
+    fixed[3 * a] = fixed[3 * a + 1] = fixed[3 * a + 2] = 1;
+  const grip::test::PowerIteration pi =
+      grip::test::omega_max_squared(block, mass, fixed, 1e-9 * c.h, 10000, 1e-7);
   const std::vector<double> dt = block.reference_stable_steps();
-  return {2.0 / std::sqrt(lam), *std::min_element(dt.begin(), dt.end()), std::min(it + 1, 10000),
-          change};
+  return {2.0 / std::sqrt(pi.lambda), *std::min_element(dt.begin(), dt.end()), pi.iterations,
+          pi.change};
 }
 
 std::vector<Case> cases() {
@@ -131,13 +102,14 @@ std::vector<Case> cases() {
 TEST(CriticalStep, EstimateIsBelowTheMeasuredCriticalStep) {
   const auto wall0 = std::chrono::steady_clock::now();
   for (const Case& c : cases()) {
-    for (auto form : {grip::Formulation::Reduced, grip::Formulation::Full, grip::Formulation::Fbar}) {
+    for (auto form :
+         {grip::Formulation::Reduced, grip::Formulation::Full, grip::Formulation::Fbar}) {
       const Measured m = measure(c, form);
       const double margin = m.estimate / m.dt_crit;
-      std::printf("%-58s %-7s dt_crit %.4e s, estimate %.4e s, estimate/dt_crit %.4f (%d it, "
-                  "change %.1e)\n",
-                  c.name.c_str(), form_name(form), m.dt_crit, m.estimate, margin, m.iterations,
-                  m.change);
+      std::printf(
+          "%-58s %-7s dt_crit %.4e s, estimate %.4e s, estimate/dt_crit %.4f (%d it, "
+          "change %.1e)\n",
+          c.name.c_str(), form_name(form), m.dt_crit, m.estimate, margin, m.iterations, m.change);
       EXPECT_LT(margin, 1.0) << c.name << " " << form_name(form);
       const std::string name = c.name + ", " + form_name(form);
       grip::test::record("critical step, " + name, "estimate / dt_crit", margin, 1.0)

@@ -39,6 +39,7 @@
 #include "common/error.hpp"
 #include "mesh/mesh.hpp"
 #include "physics/element_block.hpp"
+#include "tests/support/power_iteration.hpp"
 #include "tests/support/record.hpp"
 
 namespace {
@@ -103,33 +104,7 @@ double omega_max_constrained() {
   std::vector<char> fixed(3 * n, 0);
   for (const char* set : {"bottom", "xmax"})
     for (int a : mesh.node_sets.at(set)) fixed[3 * a] = fixed[3 * a + 1] = fixed[3 * a + 2] = 1;
-  std::vector<double> u(3 * n), v(3 * n, 0.0), f(3 * n);
-  unsigned seed = 12345;  // fixed LCG start vector: reproducible
-  for (double& x : u) {
-    seed = seed * 1664525u + 1013904223u;
-    x = (seed >> 8) / double(1u << 24) - 0.5;
-  }
-  const double eps = 1e-9;
-  double lam = 0;
-  for (int it = 0; it < 1500; ++it) {
-    double nrm = 0;
-    for (int i = 0; i < 3 * n; ++i) {
-      if (fixed[i]) u[i] = 0;
-      nrm += mass[i / 3] * u[i] * u[i];
-    }
-    nrm = std::sqrt(nrm);
-    for (double& x : u) x *= eps / nrm;
-    std::fill(f.begin(), f.end(), 0.0);
-    block.internal_forces(u.data(), v.data(), f.data(), false);  // f = -K u
-    double q = 0;
-    for (int i = 0; i < 3 * n; ++i) {
-      const double w = fixed[i] ? 0.0 : -f[i] / mass[i / 3];  // M^-1 K u
-      q += mass[i / 3] * u[i] * w;
-      u[i] = w;
-    }
-    lam = q / (eps * eps);  // Rayleigh quotient u^T K u / u^T M u (M-normalised u)
-  }
-  return std::sqrt(lam);
+  return std::sqrt(grip::test::omega_max_squared(block, mass, fixed, 1e-9, 1500).lambda);
 }
 
 TEST(StableStep, FirstStepIsEdgeOverDilatationalSpeed) {
@@ -143,8 +118,9 @@ TEST(StableStep, FirstStepIsEdgeOverDilatationalSpeed) {
   grip::test::record("stable step, uniform 6^3 cube mesh", "first step / (h/c_d)",
                      res.dt_initial / dt_theory(), 1e-12)
       .reference(0.8)
-      .note("estimate = kStepMargin 0.8 of L/c_d (theory.md); 1e-12: the same closed form "
-            "evaluated in a different order");
+      .note(
+          "estimate = kStepMargin 0.8 of L/c_d (theory.md); 1e-12: the same closed form "
+          "evaluated in a different order");
 }
 
 TEST(StableStep, AssembledMeshCriticalStepIsNearTheory) {
