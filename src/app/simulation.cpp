@@ -781,8 +781,7 @@ RunResult Simulation::run() {
     if (thermal_) thermal_->load_state(b, pos, T_node_.data());
     t_ckpt = t_;
   }
-  const double t_start = t_;
-  double next_ckpt = ckpt_int > 0 ? t_start + ckpt_int : 1e300;
+  double next_ckpt = ckpt_int > 0 ? t_ + ckpt_int : 1e300;
 
   if (opt_.write_files && root) {
     // on restart, the rows before the checkpoint come from the restart directory's history
