@@ -91,6 +91,10 @@ ContactPair::ContactPair(std::vector<std::array<int, 4>> faces, std::vector<doub
   N_.assign(ns, 0.0);
   A_pcam_.assign(ns, 0.0);
   A_nodal_.assign(ns, 0.0);
+  A_rf_.assign(ns, 0.0);
+  share_.assign(ns, 0.0);
+  rf_energy_.assign(ns, 0.0);
+  energy_per_area_.assign(ns, 0.0);
   p_pcam_.assign(ns, 0.0);
   p_nodal_.assign(ns, 0.0);
   mu_.assign(ns, 0.0);
@@ -112,39 +116,53 @@ double ContactPair::stable_step(double dt_e) const {
 }
 
 // nodal: A_s = sum_f |a_f| / 4 over all slave faces at s;
-// pcam:  A_s = sum_f w(phi_f) |a_f . n_m(s)| / 4 with w = exp(alpha (phi - 1)), phi_f the share
-//        of f's nodes in contact, n_m(s) the master normal at s's contact point (seed eq. 3).
-void ContactPair::areas(const double* x0, const double* u, bool pcam, std::vector<double>& A,
-                        const Assemble& assemble) {
-  std::fill(scratch_.begin(), scratch_.begin() + num_local_, 0.0);
+// road-facing: A_s = sum_f r_f max(0, -a_f . n_m(s)) / 4, the faces that look at the master
+//        projected on it; r_f = 1 for a face whose outward normal is within 45 degrees of
+//        -n_m, 0 beyond 60 degrees (smooth between), so that a side face tilted by bulging
+//        does not count (output only: the frictional energy density);
+// pcam:  A_s = sum_f w(phi_f) |a_f . n_m(s)| / 4 with w = exp(alpha (phi - 1)) (seed eq. 3),
+//        n_m(s) the master normal at s's contact point and phi_f the mean contact share of
+//        f's nodes. The seed counts a node as in contact or not (phi in {0, 1/4, .., 1}); here
+//        the share c falls smoothly from 1 at g <= 0 to 0 at g = pcam_gap x face length, so
+//        that the area is a continuous function of the positions (docs/theory.md).
+void ContactPair::areas(const double* x0, const double* u, bool pcam, const Assemble& assemble) {
+  const int nc = pcam ? 3 : 2;
+  std::fill(scratch_.begin(), scratch_.begin() + size_t(nc) * num_local_, 0.0);
   for (const auto& q : faces_) {
     double a[3];
     quad_area(x0, u, q, node_, a);
-    if (pcam) {
-      const int nc = in_contact_[q[0]] + in_contact_[q[1]] + in_contact_[q[2]] + in_contact_[q[3]];
-      const double w = std::exp(prm_.pcam_alpha * (0.25 * nc - 1.0));
-      for (int s : q) {
-        const double* n = &nm_[3 * size_t(s)];
-        scratch_[node_[s]] += 0.25 * w * std::abs(a[0] * n[0] + a[1] * n[1] + a[2] * n[2]);
-      }
-    } else {
-      const double An = 0.25 * std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-      for (int s : q) scratch_[node_[s]] += An;
+    const double An = 0.25 * std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    const double w =
+        pcam ? std::exp(prm_.pcam_alpha *
+                        (0.25 * (share_[q[0]] + share_[q[1]] + share_[q[2]] + share_[q[3]]) - 1.0))
+             : 0.0;
+    for (int s : q) {
+      const double* n = &nm_[3 * size_t(s)];
+      const double an = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
+      const double Ap = 0.25 * std::abs(an);
+      // cos of the angle between the outward normal and -n_m, ramped from cos 60 to cos 45
+      const double c = An > 0 ? -0.25 * an / An : 0.0;
+      const double r = std::clamp((c - 0.5) / (0.7071067811865476 - 0.5), 0.0, 1.0);
+      double* o = &scratch_[size_t(nc) * node_[s]];
+      o[0] += An;
+      o[1] += r * r * (3.0 - 2.0 * r) * Ap;
+      if (pcam) o[2] += w * Ap;
     }
   }
-  assemble(scratch_.data(), 1);
-  for (int s = 0; s < num_slave(); ++s) A[s] = scratch_[node_[s]];
+  assemble(scratch_.data(), nc);
+  for (int s = 0; s < num_slave(); ++s) {
+    const double* o = &scratch_[size_t(nc) * node_[s]];
+    A_nodal_[s] = o[0];
+    A_rf_[s] = o[1];
+    // A_min: a small fraction of the nodal area, so that p stays finite
+    if (pcam) A_pcam_[s] = std::max(o[2], prm_.area_floor * o[0]);
+  }
 }
 
 void ContactPair::compute_other_area(const double* x0, const double* u, const Assemble& assemble) {
-  if (prm_.pcam) {
-    areas(x0, u, false, A_nodal_, assemble);
-  } else {
-    areas(x0, u, true, A_pcam_, assemble);
-  }
-  // nodal area floor, as in the step
+  // the pcam pass also gives the nodal area: one pass serves both kinds of scene
+  if (!prm_.pcam) areas(x0, u, true, assemble);
   for (int s = 0; s < num_slave(); ++s) {
-    A_pcam_[s] = std::max(A_pcam_[s], prm_.area_floor * A_nodal_[s]);
     p_pcam_[s] = A_pcam_[s] > 0 ? N_[s] / A_pcam_[s] : 0.0;
     p_nodal_[s] = A_nodal_[s] > 0 ? N_[s] / A_nodal_[s] : 0.0;
   }
@@ -165,11 +183,13 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
     const bool ok = master_.project(x, t, g, &nm_[3 * size_t(s)], &vm_[3 * size_t(s)]);
     gap_[s] = ok ? g : 1.0;
     in_contact_[s] = ok && g < 0.0;
+    // contact share: 1 - 3 r^2 + 2 r^3 with r = g / (pcam_gap len), clamped to [0, 1]
+    const double r = ok ? std::clamp(g / (prm_.pcam_gap * len_[s]), 0.0, 1.0) : 1.0;
+    share_[s] = 1.0 - r * r * (3.0 - 2.0 * r);
   }
   // 2. the area that feeds mu; the nodal area is also the floor of the pcam area
   const auto a0 = std::chrono::steady_clock::now();
-  areas(x0, u, false, A_nodal_, assemble);
-  if (prm_.pcam) areas(x0, u, true, A_pcam_, assemble);
+  areas(x0, u, prm_.pcam, assemble);
   area_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - a0).count();
   const std::vector<double>& A = prm_.pcam ? A_pcam_ : A_nodal_;
   std::vector<double>& p = prm_.pcam ? p_pcam_ : p_nodal_;
@@ -182,6 +202,8 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
       // a spring that lets go releases its elastic-stick energy: counted as dissipated
       if (stick_[s] != 0.0) {
         energy_[s] += stick_[s];
+        rf_energy_[s] += stick_[s] * A_rf_[s];
+        if (A[s] > 0) energy_per_area_[s] += stick_[s] / A[s];
         if (dt_prev > 0) tot.frictional_power += stick_[s] / dt_prev;
         stick_[s] = 0.0;
       }
@@ -194,7 +216,6 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
       se[0] = se[1] = se[2] = 0;
       continue;
     }
-    if (prm_.pcam) A_pcam_[s] = std::max(A_pcam_[s], prm_.area_floor * A_nodal_[s]);
     const double* n = &nm_[3 * size_t(s)];
     const double* vm = &vm_[3 * size_t(s)];
     const double vr[3] = {v[3 * i] - vm[0], v[3 * i + 1] - vm[1], v[3 * i + 2] - vm[2]};
@@ -253,6 +274,8 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
     const double dissipated = mu * N * slip;
     stick_[s] += work - dissipated;
     energy_[s] += dissipated;
+    rf_energy_[s] += dissipated * A_rf_[s];
+    if (As > 0) energy_per_area_[s] += dissipated / As;
     if (dt_prev > 0) tot.frictional_power += dissipated / dt_prev;
     tot.road_power +=
         fc[0] * vm[0] + fc[1] * vm[1] + fc[2] * vm[2];  // work of the master on the body
@@ -271,11 +294,12 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
 }
 
 void ContactPair::save_state(std::vector<double>& buf) const {
-  for (const auto* v : {&se_, &ft_, &stick_, &energy_}) buf.insert(buf.end(), v->begin(), v->end());
+  for (const auto* v : {&se_, &ft_, &stick_, &energy_, &rf_energy_, &energy_per_area_})
+    buf.insert(buf.end(), v->begin(), v->end());
 }
 
 void ContactPair::load_state(const std::vector<double>& buf, size_t& pos) {
-  for (auto* v : {&se_, &ft_, &stick_, &energy_}) {
+  for (auto* v : {&se_, &ft_, &stick_, &energy_, &rf_energy_, &energy_per_area_}) {
     if (pos + v->size() > buf.size())
       throw std::runtime_error("checkpoint: contact state truncated");
     std::copy(buf.begin() + pos, buf.begin() + pos + v->size(), v->begin());

@@ -24,6 +24,9 @@ struct ContactParams {
   double damping = 0.0;  ///< fraction of critical
   bool pcam = true;      ///< area for the pressure: pcam or nodal
   double pcam_alpha = 20.0;
+  /// PCAM contact share of a node: 1 at gap <= 0, falling smoothly to 0 at a gap of
+  /// pcam_gap times the node's characteristic face length (docs/theory.md, "PCAM share")
+  double pcam_gap = 0.25;
   double elastic_slip = 0.005;  ///< fraction of the characteristic face length
   /// A_min as a fraction of the node's nodal area: below w(1/4) = 3e-7 of alpha = 20 it only
   /// acts where the projected area vanishes (a node whose faces are all normal to the road)
@@ -79,10 +82,28 @@ class ContactPair {
   const std::vector<double>& mu() const { return mu_; }
   const std::vector<double>& slip_rate() const { return slip_rate_; }
   const std::vector<int>& status() const { return status_; }  ///< 0 open, 1 stick, 2 slip
-  /// frictional energy density E_s / A0_s (J/m^2): sum_s density A0_s = total dissipation
-  double energy_density(int s) const { return energy_[s] / A0_[s]; }
+  /// road-facing area of the node (m^2): the dissipation-weighted mean, over the steps in which
+  /// it dissipated, of the projection on the master of its faces that look at the master
+  /// (outward normal within 45-60 degrees of -n_m); the current value where it has not
+  /// dissipated. On a flat block: its share of the bottom faces.
+  /// sum_s energy_density(s) road_facing_area(s) = total dissipation.
+  double road_facing_area(int s) const {
+    return energy_[s] > 0 && rf_energy_[s] > 0 ? rf_energy_[s] / energy_[s] : A_rf_[s];
+  }
+  /// frictional energy density (J/m^2) per unit of road-facing area: E_s / road_facing_area(s)
+  double energy_density(int s) const {
+    const double A = road_facing_area(s);
+    return A > 0 ? energy_[s] / A : 0.0;
+  }
   const std::vector<double>& reference_area() const { return A0_; }
+  /// accumulated frictional energy of the node, J (the nodes sum to the dissipation)
   const std::vector<double>& dissipated() const { return energy_; }
+  /// sum over steps of the node's dissipation divided by its contact area of that step
+  /// (the scene's area, pcam or nodal), J/m^2: the heat input per unit contact area before
+  /// the partition beta; the thermal coupling takes its increments
+  const std::vector<double>& dissipated_per_area() const { return energy_per_area_; }
+  /// contact share c_s in [0, 1] of the last step (PCAM): 1 in contact, 0 beyond pcam_gap
+  const std::vector<double>& contact_share() const { return share_; }
   bool owned(int s) const { return node_[s] < num_owned_; }
   /// Checkpoint: the state that carries from one step to the next (elastic slip, last
   /// tangential force, elastic-stick energy, dissipated energy), appended to / read from `buf`.
@@ -93,8 +114,9 @@ class ContactPair {
   double area_seconds() const { return area_seconds_; }
 
  private:
-  void areas(const double* x0, const double* u, bool pcam, std::vector<double>& A,
-             const Assemble& assemble);
+  /// One pass over the slave faces: nodal area, road-facing (projected) area and, with
+  /// pcam, the PCAM area, assembled over ranks in one exchange.
+  void areas(const double* x0, const double* u, bool pcam, const Assemble& assemble);
 
   std::vector<std::array<int, 4>> faces_;  ///< slave indices s
   std::vector<int> node_;                  ///< s -> local node
@@ -105,7 +127,11 @@ class ContactPair {
   std::vector<double> k_, m_, gamma_, len_, A0_, se_, energy_;  ///< len_: mean sqrt(A) of faces
   std::vector<double> ft_;     ///< [s][3] tangential force of the last step
   std::vector<double> stick_;  ///< elastic-stick energy (tangential work not dissipated)
-  std::vector<double> gap_, nm_, vm_, N_, A_pcam_, A_nodal_, p_pcam_, p_nodal_, mu_, slip_rate_;
+  std::vector<double> gap_, nm_, vm_, N_, A_pcam_, A_nodal_, A_rf_, p_pcam_, p_nodal_, mu_,
+      slip_rate_;
+  std::vector<double> share_;            ///< PCAM contact share of each node
+  std::vector<double> rf_energy_;        ///< sum of dissipation x road-facing area, J m^2
+  std::vector<double> energy_per_area_;  ///< sum of dissipation / contact area, J/m^2
   std::vector<int> status_;
   std::vector<char> in_contact_;
   std::vector<double> scratch_;  ///< [num_local] for the assembly of areas

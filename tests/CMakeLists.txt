@@ -39,6 +39,10 @@ foreach(src ${regression_tests})
   get_filename_component(n ${src} NAME_WE)
   grip_test(regression_${n} regression ${src})
 endforeach()
+# scripts/install-deps against stand-in dpkg-query/apt-get/sudo (installs nothing).
+add_test(NAME regression_install_deps
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/test_install_deps.sh)
+set_tests_properties(regression_install_deps PROPERTIES LABELS regression TIMEOUT 60)
 file(GLOB mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_*.cpp)
 foreach(src ${mpi_tests})
   get_filename_component(n ${src} NAME_WE)

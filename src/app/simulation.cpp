@@ -467,6 +467,7 @@ void Simulation::assemble_contact() {
   prm.damping = c.at("damping");
   prm.pcam = c.at("area") == "pcam";
   prm.pcam_alpha = c.at("pcam_alpha");
+  prm.pcam_gap = c.at("pcam_gap");
   const Json& fr = c.at("friction");
   prm.elastic_slip = fr.at("elastic_slip");
   FrictionLaw& law = prm.law;
@@ -560,6 +561,8 @@ void Simulation::compute_forces(bool energies) {
   }
   t_exchange_.start();
   ex_->sum_to_owned(f_.data(), 3);
+  // the owners' f_ext, for the power of the loads (the ghosts' shares are on other ranks)
+  if (!loads_.empty() && ex_->size() > 1) ex_->sum_to_owned(f_ext_.data(), 3);
   t_exchange_.stop();
 }
 
@@ -581,9 +584,10 @@ void Simulation::write_frame(double t) {
   const double* V = ex_->gather_nodes(v_.data(), 3, bv);
   const double* S = ex_->gather_elements(stress.data(), 6, bs);
   const double* W = ex_->gather_elements(sed.data(), 1, bw);
-  // contact fields on local nodes: status, p, A, p_nodal, A_nodal, mu, slip rate, energy density
-  // (gathered only when the scene has contact; otherwise every frame gets one zero field)
-  constexpr int kC = 8;
+  // contact fields on local nodes: status, p, A, p_nodal, A_nodal, mu, slip rate, energy
+  // density, energy, road-facing area (gathered only when the scene has contact; otherwise
+  // every frame gets one zero field)
+  constexpr int kC = 10;
   const double* CF = nullptr;
   std::vector<double> cf;
   if (contact_) {
@@ -602,6 +606,8 @@ void Simulation::write_frame(double t) {
       c[5] = contact_->mu()[s];
       c[6] = contact_->slip_rate()[s];
       c[7] = contact_->energy_density(s);
+      c[8] = contact_->dissipated()[s];
+      c[9] = contact_->road_facing_area(s);
     }
     CF = ex_->gather_nodes(cf.data(), kC, bc);
   }
@@ -618,17 +624,14 @@ void Simulation::write_frame(double t) {
       for (int i = 0; i < N; ++i)
         for (int k = 0; k < kC; ++k) c[k][i] = CF[kC * size_t(i) + k];
     auto C = [&](int k) { return c[contact_ ? k : 0].data(); };
-    std::vector<FieldsWriter::Field> nf = {{"displacement", 3, U},
-                                           {"velocity", 3, V},
-                                           {"contact_status", 1, C(0)},
-                                           {"contact_pressure", 1, C(1)},
-                                           {"contact_area", 1, C(2)},
-                                           {"contact_pressure_nodal", 1, C(3)},
-                                           {"contact_area_nodal", 1, C(4)},
-                                           {"friction_coefficient", 1, C(5)},
-                                           {"slip_rate", 1, C(6)},
-                                           {"surface_temperature", 1, temp.data()},
-                                           {"frictional_energy_density", 1, C(7)}};
+    std::vector<FieldsWriter::Field> nf = {
+        {"displacement", 3, U},          {"velocity", 3, V},
+        {"contact_status", 1, C(0)},     {"contact_pressure", 1, C(1)},
+        {"contact_area", 1, C(2)},       {"contact_pressure_nodal", 1, C(3)},
+        {"contact_area_nodal", 1, C(4)}, {"friction_coefficient", 1, C(5)},
+        {"slip_rate", 1, C(6)},          {"surface_temperature", 1, temp.data()},
+        {"frictional_energy", 1, C(8)},  {"frictional_energy_density", 1, C(7)},
+        {"road_facing_area", 1, C(9)}};
     std::vector<FieldsWriter::Field> ef = {{"stress", 6, S}, {"strain_energy_density", 1, W}};
     fields_->write_frame(t, nf, ef);
   }
@@ -951,8 +954,9 @@ RunResult Simulation::run() {
       }
     }
     if (!loads_.empty()) {
-      // f_ext is this rank's unassembled share: the sum over ranks of f_ext . v is the power
-      for (int i = 0; i < lm_.num_local(); ++i)
+      // f_ext assembled on the owners (compute_forces): its power with the owned velocities,
+      // which are the only ones this step has updated (ghosts still hold v(n-1/2))
+      for (int i = 0; i < n_own; ++i)
         for (int d = 0; d < 3; ++d) {
           const double fe = f_ext_[3 * i + d];
           if (fe == 0.0) continue;

@@ -199,7 +199,17 @@ SchemaNode contact_schema() {
   c.add("damping", real_node("Normal contact damping, fraction of critical.", 0.0).range(0, 1));
   c.add("area", enum_node("Nodal contact area for the pressure in mu: `pcam` or `nodal`.",
                           {"pcam", "nodal"}, "pcam"));
-  c.add("pcam_alpha", real_node("PCAM weight w = exp(alpha (phi - 1)).", 20.0).non_negative());
+  c.add("pcam_alpha",
+        real_node("PCAM weight w = exp(alpha (phi - 1)), phi the mean contact share of a face's "
+                  "nodes.",
+                  20.0)
+            .non_negative());
+  c.add("pcam_gap",
+        real_node("PCAM contact share of a node: 1 at gap <= 0, falling smoothly (cubic) to 0 at "
+                  "a gap of pcam_gap times the node's characteristic face length (a fraction, "
+                  "not a length), so that the PCAM area is continuous in the positions.",
+                  0.25)
+            .positive());
   c.add("friction", friction_schema());
   return c;
 }

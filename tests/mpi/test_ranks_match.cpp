@@ -1,5 +1,6 @@
-// Requirement (DESIGN 1.7, issue 2 point 6): a scene run on 2 ranks gives the history of the
-// 1-rank run to 1e-10 relative. Both runs happen inside this 2-rank job: the reference with a
+// Requirement: a scene run on 2 ranks gives the history of the 1-rank run to 1e-10 relative,
+// every column, for every kind of external work (rigid plate, pressure, prescribed velocity
+// and displacement, moving road). Both runs happen inside this 2-rank job: the reference with a
 // serial communicator on each process, then the distributed one.
 #include <gtest/gtest.h>
 
@@ -35,9 +36,37 @@ grip::Json sliding_scene(const std::string& area) {
   })");
 }
 
+// A neo-Hookean block with its bottom fixed, loaded on its top by one kind of external work:
+// a follower pressure (0.15 MPa), a prescribed velocity or a prescribed displacement, each
+// smooth-stepped on. The loaded faces and nodes cross the partition, so that ghost nodes carry
+// load: the external work must not use their velocities before the exchange updates them.
+grip::Json loaded_scene(const std::string& kind) {
+  std::string load, constraint;
+  if (kind == "pressure_top")
+    load = R"("top_pressure": {"surface": "top", "value": 1.5e5,
+               "amplitude": {"type": "smooth_step", "start": 0.0, "end": 0.001}})";
+  if (kind == "velocity_top")
+    constraint = R"(, "push": {"nodes": "top", "type": "velocity", "component": "z", "value": -0.2,
+                  "amplitude": {"type": "smooth_step", "start": 0.0, "end": 0.001}})";
+  if (kind == "displacement_top")
+    constraint = R"(, "push": {"nodes": "top", "type": "displacement", "component": "x",
+                  "value": 2e-4, "amplitude": {"type": "smooth_step", "start": 0.0, "end": 0.001}})";
+  return grip::Json::parse(R"({
+    "mesh": {"generator": "box", "size": [0.02, 0.02, 0.01], "cells": [6, 6, 4]},
+    "material": {"model": "neo_hookean", "C10": 0.5e6, "bulk_modulus": 50e6},
+    "constraints": {
+      "base": {"nodes": "bottom", "type": "displacement", "component": "all", "value": 0.0})" +
+                           constraint + R"(},
+    "loads": {)" + load + R"(},
+    "time": {"end": 0.0015},
+    "output": {"history_interval": 5e-5}
+  })");
+}
+
 grip::Json block_scene(const std::string& formulation) {
   if (formulation == "contact_pcam") return sliding_scene("pcam");
   if (formulation == "contact_nodal") return sliding_scene("nodal");
+  if (formulation.find("_top") != std::string::npos) return loaded_scene(formulation);
   // A block on a fixed base, pressed by a rigid plate, with a pressure load on one side and
   // Rayleigh damping: every part of the step that crosses ranks is used.
   return grip::Json::parse(R"({
@@ -107,9 +136,16 @@ TEST_P(RanksMatch, HistoryEqualsOneRank) {
   EXPECT_EQ(two.ranks, 2);
   double worst = 0;
   compare(one, two, worst);
-  grip::test::record("1 rank vs 2 ranks, " + GetParam(),
-                     "worst history difference / column scale", worst, 1e-10)
+  grip::test::record("1 rank vs 2 ranks, " + GetParam(), "worst history difference / column scale",
+                     worst, 1e-10)
       .note("the reference with a serial communicator inside the same 2-rank job");
+  if (GetParam().find("_top") != std::string::npos) {
+    // not vacuous: the load does work, and the balance closes on 2 ranks as on 1
+    EXPECT_GT(std::abs(one.final_value("external_work")), 1e-4);
+    EXPECT_LT(two.max_energy_error, 1e-2);
+    grip::test::record("1 rank vs 2 ranks, " + GetParam(), "2-rank max energy error",
+                       two.max_energy_error, 1e-2);
+  }
   if (GetParam().rfind("contact", 0) == 0) {
     // the comparison is not vacuous: the block is pressed (120 N) and dragged by the road
     EXPECT_NEAR(one.final_value("normal_force"), 120.0, 5.0);
@@ -127,6 +163,7 @@ TEST_P(RanksMatch, HistoryEqualsOneRank) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RanksMatch,
-                         ::testing::Values("reduced", "fbar", "contact_pcam", "contact_nodal"));
+                         ::testing::Values("reduced", "fbar", "contact_pcam", "contact_nodal",
+                                           "pressure_top", "velocity_top", "displacement_top"));
 
 }  // namespace

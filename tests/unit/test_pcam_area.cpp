@@ -1,6 +1,7 @@
-// Requirement (issue 3 point 3): the PCAM weight and area of DESIGN 1.5 against hand values:
-// w(phi) at alpha = 20, the projected area of a tilted face, and side faces of a pressed block
-// counted by `nodal` and not by `pcam`.
+// Requirement: the PCAM weight and area against hand values: w(phi) at alpha = 20 (with the
+// nodes out of contact beyond the share's transition, the seed's binary count), the projected
+// area of a tilted face, side faces of a pressed block counted by `nodal` and not by `pcam`,
+// and the continuity of the area in the gaps (the contact share of contact.pcam_gap).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,10 +20,12 @@ struct Faces {
   std::vector<std::array<int, 4>> faces;
 };
 
-grip::ContactPair make_pair(const Faces& s, bool pcam, double alpha = 20.0, double floor = 0.0) {
+grip::ContactPair make_pair(const Faces& s, bool pcam, double alpha = 20.0, double floor = 0.0,
+                            double pcam_gap = 1e-4) {
   grip::RigidSurface road;  // plane z = 0, normal +z
   grip::ContactParams p;
   p.pcam = pcam;
+  p.pcam_gap = pcam_gap;  // default here: 1e-4 of the unit face, the binary count of the seed
   p.area_floor = floor;
   p.pcam_alpha = alpha;
   const int n = static_cast<int>(s.x0.size() / 3);
@@ -54,15 +57,15 @@ TEST(Pcam, WeightAtAlpha20) {
     std::snprintf(w_text, sizeof w_text, "%.4g", expect[nc - 1]);
     double dev = 0;
     for (int a = 0; a < nc; ++a) dev = std::max(dev, std::abs(pair.area_pcam()[a] - w / 4) / w);
-    grip::test::record("PCAM weight, alpha = 20",
-                       "node area / (w/4) - 1 with " + std::to_string(nc) + " of 4 nodes in contact",
-                       dev, 2e-6)
+    grip::test::record(
+        "PCAM weight, alpha = 20",
+        "node area / (w/4) - 1 with " + std::to_string(nc) + " of 4 nodes in contact", dev, 2e-6)
         .note(std::string("w = exp(20 (phi - 1)) = ") + w_text +
               " (issue); the nodes are 1e-3 off the plane");
     // (the nodes are 1e-3 off the plane: |a . n| = 1 - O(1e-6))
     for (int a = 0; a < nc; ++a) EXPECT_NEAR(pair.area_pcam()[a], w / 4, 2e-6 * w) << nc;
     // with the default floor A_min = 1e-6 A_nodal the area is max(w/4, 2.5e-7)
-    auto floored = make_pair(s, true, 20.0, grip::ContactParams().area_floor);
+    auto floored = make_pair(s, true, 20.0, grip::ContactParams().area_floor, 1e-4);
     floored.apply(s.x0.data(), s.u.data(), s.v.data(), 1e-6, 0.0, nullptr, s.f.data(),
                   [](double*, int) {});
     EXPECT_NEAR(floored.area_pcam()[0], std::max(w / 4, 1e-6 * floored.area_nodal()[0]), 2e-6 * w);
@@ -119,13 +122,86 @@ TEST(Pcam, SideFacesCountedByNodalNotByPcam) {
     // the side face is 1 + 1e-6 high once its bottom edge has moved down by 1e-6
     EXPECT_NEAR(pair.area_nodal()[0], 0.25 + 0.25 * (1 + 1e-6), 1e-12);
     if (pcam) EXPECT_NEAR(pair.area_pcam()[0], 0.25, 1e-12);
-    grip::test::record("PCAM, side face of a pressed corner",
-                       std::string(pcam ? "pcam" : "nodal") + " area of the edge node - expected",
-                       pcam ? pair.area_pcam()[0] - 0.25
-                            : pair.area_nodal()[0] - (0.25 + 0.25 * (1 + 1e-6)),
-                       1e-12)
+    grip::test::record(
+        "PCAM, side face of a pressed corner",
+        std::string(pcam ? "pcam" : "nodal") + " area of the edge node - expected",
+        pcam ? pair.area_pcam()[0] - 0.25 : pair.area_nodal()[0] - (0.25 + 0.25 * (1 + 1e-6)),
+        1e-12)
         .note(pcam ? "side face not counted" : "side face counted");
   }
+}
+
+// A node a few nanometres off the road must not change its neighbour's area 400-fold (the
+// binary count did: 3 of 4 nodes in contact gives w = 6.7e-3). Two unit faces side by side on
+// the road; node 5 (a corner of the right face, shared with nothing) is lifted from -1 nm to
+// 2 g_c. The area of node 1 (on both faces, in contact) must be continuous: between two lifts
+// dg apart it changes by at most |dA/dg| dg with |dA/dg| <= A_f/4 alpha/4 max|dc/dg| =
+// 1/4 x 20/4 x 1.5/g_c (the cubic share 1 - 3r^2 + 2r^3 has slope 1.5/g_c at most).
+TEST(Pcam, AreaIsContinuousInTheGaps) {
+  const double g_c = 0.25;  // pcam_gap x face length 1
+  auto area_of_node1 = [&](double lift) {
+    Faces s;
+    // nodes 0 1 2 / 3 4 5 on y = 0 and y = 1; faces [0 1 4 3] and [1 2 5 4]
+    s.x0 = {0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0};
+    s.u.assign(18, 0.0);
+    for (int a = 0; a < 6; ++a) s.u[3 * a + 2] = -1e-9;
+    s.u[3 * 5 + 2] = lift;
+    s.v.assign(18, 0.0);
+    s.mass.assign(6, 1.0);
+    s.f.assign(18, 0.0);
+    s.faces = {{0, 1, 4, 3}, {1, 2, 5, 4}};
+    auto pair = make_pair(s, true, 20.0, 0.0, g_c);
+    pair.apply(s.x0.data(), s.u.data(), s.v.data(), 1e-6, 0.0, nullptr, s.f.data(),
+               [](double*, int) {});
+    return pair.area_pcam()[1];
+  };
+  // both faces in contact: 1/4 + 1/4
+  EXPECT_NEAR(area_of_node1(-1e-9), 0.5, 1e-12);
+  // 10 nm up: the area is still that of full contact to 1e-6 (it was 0.25 (1 + 6.7e-3) before)
+  const double a10nm = area_of_node1(1e-8);
+  EXPECT_NEAR(a10nm, 0.5, 1e-6);
+  grip::test::record("PCAM area continuity", "area change of a neighbour when a node lifts 10 nm",
+                     std::abs(a10nm - 0.5) / 0.5, 1e-6)
+      .note("unit faces, pcam_gap 0.25; the binary count changed it by 49.7 %");
+  // beyond g_c the node is out: the right face has phi = 3/4, w = exp(-5)
+  EXPECT_NEAR(area_of_node1(2 * g_c), 0.25 + 0.25 * std::exp(-5.0), 1e-9);
+  // Lipschitz bound over a sweep through the transition
+  const double bound = 0.25 * 20.0 / 4.0 * 1.5 / g_c;
+  double worst = 0, prev = area_of_node1(-1e-9), g_prev = -1e-9;
+  for (int k = 1; k <= 2000; ++k) {
+    const double g = -1e-9 + k * (2 * g_c) / 2000;
+    const double a = area_of_node1(g);
+    worst = std::max(worst, std::abs(a - prev) / (g - g_prev));
+    prev = a;
+    g_prev = g;
+  }
+  EXPECT_LE(worst, bound * (1 + 1e-3));
+  grip::test::record("PCAM area continuity", "largest |dA/dg| / bound over the transition",
+                     worst / bound, 1.0);
+}
+
+// The share keeps what PCAM is for: the side face of a pressed edge, whose upper nodes are a
+// face height off the road, adds nothing even with the default pcam_gap (its projection on the
+// road normal vanishes, and a tilted side face gets w(1/2) = 4.5e-5).
+TEST(Pcam, TiltedSideFaceAddsNothingWithTheDefaultShare) {
+  Faces s;
+  // bottom face 0 3 2 1 at z = 0; a side face leaning out by 30 degrees from node 0, 1 up to
+  // z = cos 30 (a tapered block's side)
+  const double c30 = std::cos(M_PI / 6), s30 = 0.5;
+  s.x0 = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 1, -s30, c30, 0, -s30, c30};
+  s.u.assign(18, 0.0);
+  for (int a = 0; a < 4; ++a) s.u[3 * a + 2] = -1e-6;
+  s.v.assign(18, 0.0);
+  s.mass.assign(6, 1.0);
+  s.f.assign(18, 0.0);
+  s.faces = {{0, 3, 2, 1}, {0, 1, 4, 5}};
+  auto pair = make_pair(s, true, 20.0, 0.0, grip::ContactParams().pcam_gap);
+  pair.apply(s.x0.data(), s.u.data(), s.v.data(), 1e-6, 0.0, nullptr, s.f.data(),
+             [](double*, int) {});
+  // node 0: bottom 1/4, plus the side face's projection s30/4 times w(1/2)
+  const double expect = 0.25 + 0.25 * s30 * std::exp(-10.0);
+  EXPECT_NEAR(pair.area_pcam()[0], expect, 1e-9);
+  EXPECT_GT(pair.area_nodal()[0], 0.49);  // nodal: bottom + side, 1/4 + 1/4
 }
 
 }  // namespace

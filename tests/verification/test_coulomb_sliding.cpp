@@ -11,8 +11,8 @@
 #include <numeric>
 
 #include "app/simulation.hpp"
-#include "tests/support/record.hpp"
 #include "tests/support/fields_reader.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -111,35 +111,70 @@ TEST(PressureDependence, RatioOfMuAtTwoUniformPressures) {
   }
 }
 
+// The energy map integrates: frictional_energy (J per node) sums to frictional_dissipation,
+// and frictional_energy_density (J/m^2 per unit road-facing area) times road_facing_area does
+// too, to rounding. On this flat block the road-facing area is the node's share of the bottom
+// faces, not diluted by the side faces (slave bottom + sides): an edge node has half and a
+// corner a quarter of an inner node's area (nodal counting would give 0.75 and 0.5 here, the
+// side faces being half as high as wide). The block is compressed by 10 % (E = 3 MPa under
+// 0.3 MPa), so its bottom is larger than in the reference: the shares are compared, not areas.
 TEST(FrictionalEnergyDensity, IntegratesToTheDissipation) {
   const std::string dir = std::string(GRIP_BINARY_DIR) + "/test_tmp/energy_density";
   std::filesystem::remove_all(dir);
-  const grip::RunResult r = run(sliding("pcam", 120.0, 0.3, 0.0, kRubber, 0.005), dir);
+  grip::Json scene = sliding("pcam", 120.0, 0.3, 0.0, kRubber, 0.005);
+  scene["contact"]["slave"] = grip::Json::array({"bottom", "sides"});
+  const grip::RunResult r = run(scene, dir);
   const auto fr = grip_test::read_last_frame(dir + "/fields.h5", "frictional_energy_density");
+  const auto fe = grip_test::read_last_frame(dir + "/fields.h5", "frictional_energy");
+  const auto fa = grip_test::read_last_frame(dir + "/fields.h5", "road_facing_area");
   const std::vector<double>& x = fr.x;
   const std::vector<double>& e = fr.field;
   ASSERT_EQ(e.size(), 75u);
-  // reference nodal areas of the bottom nodes of the 4 x 4 grid (5 mm cells): corners 1/4,
-  // edges 1/2, interior 1 cell area
-  double integral = 0;
-  const double cell = 0.005 * 0.005;
+  double sum_energy = 0, integral = 0;
+  double inner = 0, edge = 0, corner = 0;  // mean road-facing area of each kind of bottom node
+  int n_inner = 0, n_edge = 0, n_corner = 0;
   for (int n = 0; n < 75; ++n) {
+    sum_energy += fe.field[n];
+    integral += e[n] * fa.field[n];
     if (x[3 * n + 2] != 0.0) {
-      EXPECT_EQ(e[n], 0.0);  // not a slave node
+      EXPECT_EQ(e[n], 0.0);  // side nodes above the bottom never touch the road
       continue;
     }
     const bool ex = std::abs(std::abs(x[3 * n]) - 0.01) < 1e-12;
     const bool ey = std::abs(std::abs(x[3 * n + 1]) - 0.01) < 1e-12;
-    integral += e[n] * cell * (ex && ey ? 0.25 : ex || ey ? 0.5 : 1.0);
+    if (ex && ey)
+      corner += fa.field[n], ++n_corner;
+    else if (ex || ey)
+      edge += fa.field[n], ++n_edge;
+    else
+      inner += fa.field[n], ++n_inner;
   }
-  // the last frame is the final time; rounding only (1e-12)
+  inner /= n_inner, edge /= n_edge, corner /= n_corner;
   const double FD = r.final_value("frictional_dissipation");
   EXPECT_GT(FD, 0.0);
-  std::printf("  integral of the density %.12g J, frictional_dissipation %.12g J\n", integral, FD);
+  std::printf(
+      "  sum of frictional_energy %.12g J, density x road-facing area %.12g J, "
+      "frictional_dissipation %.12g J; road-facing area edge/inner %.4f corner/inner "
+      "%.4f, inner %.4g m^2 (reference 2.5e-5)\n",
+      sum_energy, integral, FD, edge / inner, corner / inner, inner);
+  EXPECT_NEAR(sum_energy, FD, 1e-10 * FD);
   EXPECT_NEAR(integral, FD, 1e-10 * FD);
-  grip::test::record("frictional energy density field", "integral / frictional_dissipation - 1",
+  // the bottom of the block deforms unevenly (it bulges more at the edges): 5 % of the share
+  EXPECT_NEAR(edge / inner, 0.5, 0.05 * 0.5);
+  EXPECT_NEAR(corner / inner, 0.25, 0.05 * 0.25);
+  grip::test::record("frictional energy field", "sum / frictional_dissipation - 1",
+                     sum_energy / FD - 1, 1e-10)
+      .note("rounding only");
+  grip::test::record("frictional energy density field",
+                     "integral over road_facing_area / frictional_dissipation - 1",
                      integral / FD - 1, 1e-10)
       .note("rounding only");
+  grip::test::record("road-facing area, slave bottom + sides", "edge / inner node - 0.5",
+                     edge / inner - 0.5, 0.025)
+      .note("nodal counting of the side faces: 0.75");
+  grip::test::record("road-facing area, slave bottom + sides", "corner / inner node - 0.25",
+                     corner / inner - 0.25, 0.0125)
+      .note("nodal counting of the side faces: 0.5");
 }
 
 }  // namespace
