@@ -111,6 +111,10 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
   Ta_.assign(n_owned_, s_.T_air);
   input_.assign(n_owned_, 0.0);
   E_initial_.assign(n_owned_, 0.0);
+  A_lumped_ = L_.area;
+  K_.resize(L_.value.size());
+  for (int n = 0; n < n_owned_; ++n)
+    for (int p = L_.row_ptr[n]; p < L_.row_ptr[n + 1]; ++p) K_[p] = L_.value[p] * L_.area[n];
   Ts_.assign(n_owned_, s_.T0);
   // On more than one rank the ghost update is a collective exchange: every rank calls it at
   // every evaluation, also a rank without ghosts (or without nodes), so that none waits.
@@ -177,12 +181,33 @@ void SurfaceHeat::set_forcing(const double* q_into_body, const unsigned char* in
   // (20 W/m^2) continuing is cheaper (25 against 31 steps): the option stays.
   // The decision is collective: every rank's CVODE must restart, or none (set_forcing is
   // therefore called on all ranks of the communicator, as advance_to is).
+  changed = changed || area_changed_;
+  area_changed_ = false;
   if (ranks_ > 1) {
     int mine = changed, any = 0;
     MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_LOR, comm_);
     changed = any != 0;
   }
   if (changed && s_.reinit_on_forcing_change) cvode_->reinit(cvode_->time(), cvode_->state());
+}
+
+void SurfaceHeat::set_node_area(const double* area) {
+  for (int n = 0; n < n_owned_; ++n) {
+    const double A_old = L_.area[n], A_new = area[n];
+    if (A_new == A_old) continue;
+    if (!(A_new > 0)) throw std::invalid_argument("SurfaceHeat::set_node_area: area must be > 0");
+    // sum_n A_n x_n + bank stays what it was for every total x (stored, initial, input, losses)
+    const double dA = A_old - A_new;
+    bank_stored_ += dA * stored_heat(n);
+    bank_initial_ += dA * E_initial_[n];
+    bank_input_ += dA * input_[n];
+    bank_conv_ += dA * convection_loss(n);
+    bank_bulk_ += dA * bulk_loss(n);
+    // the lateral row: K_nm / A_n (from K itself, so that a restart rebuilds it bit for bit)
+    for (int p = L_.row_ptr[n]; p < L_.row_ptr[n + 1]; ++p) L_.value[p] = K_[p] / A_new;
+    L_.area[n] = A_new;
+    area_changed_ = true;
+  }
 }
 
 void SurfaceHeat::advance_to(double t) {
@@ -201,6 +226,7 @@ void SurfaceHeat::set_temperature(const double* T_node) {
     for (int j = 0; j < nT_; ++j) y[pos_[n] * nc_ + j] = T_node[n];
   cvode_->reinit(cvode_->time(), y.data());
   for (int n = 0; n < n_owned_; ++n) E_initial_[n] = stored_heat(n), input_[n] = 0;
+  bank_stored_ = bank_initial_ = bank_input_ = bank_conv_ = bank_bulk_ = 0;
   update_surface_temperature();
 }
 
@@ -209,14 +235,15 @@ void SurfaceHeat::save_state(std::vector<double>& buf) const {
   buf.push_back(cvode_->time());
   buf.push_back(static_cast<double>(N));
   buf.insert(buf.end(), cvode_->state(), cvode_->state() + N);
-  for (const auto* v : {&q_, &h_, &Ta_, &input_, &E_initial_})
+  for (const auto* v : {&q_, &h_, &Ta_, &input_, &E_initial_, &L_.area})
     buf.insert(buf.end(), v->begin(), v->end());
+  buf.insert(buf.end(), {bank_stored_, bank_initial_, bank_input_, bank_conv_, bank_bulk_});
 }
 
 void SurfaceHeat::load_state(const std::vector<double>& buf, std::size_t& pos) {
   const int64_t N = cvode_->size();
   if (pos + 2 > buf.size() || buf[pos + 1] != static_cast<double>(N) ||
-      pos + 2 + N + 5 * std::size_t(n_owned_) > buf.size())
+      pos + 2 + N + 6 * std::size_t(n_owned_) + 5 > buf.size())
     throw std::runtime_error("checkpoint: thermal state does not match the scene");
   const double t = buf[pos];
   pos += 2;
@@ -226,6 +253,18 @@ void SurfaceHeat::load_state(const std::vector<double>& buf, std::size_t& pos) {
     std::copy(buf.begin() + pos, buf.begin() + pos + v->size(), v->begin());
     pos += v->size();
   }
+  // the column areas: rescale the lateral rows to them (the banks follow)
+  std::vector<double> area(buf.begin() + pos, buf.begin() + pos + n_owned_);
+  pos += n_owned_;
+  for (int n = 0; n < n_owned_; ++n) {
+    if (area[n] == L_.area[n]) continue;
+    for (int p = L_.row_ptr[n]; p < L_.row_ptr[n + 1]; ++p) L_.value[p] = K_[p] / area[n];
+    L_.area[n] = area[n];
+  }
+  bank_stored_ = buf[pos], bank_initial_ = buf[pos + 1], bank_input_ = buf[pos + 2];
+  bank_conv_ = buf[pos + 3], bank_bulk_ = buf[pos + 4];
+  pos += 5;
+  area_changed_ = false;
   cvode_->reinit(t, y.data());
   update_surface_temperature();
 }
@@ -259,6 +298,11 @@ ThermalEnergy SurfaceHeat::energy() const {
     e.convection += A * convection_loss(n);
     e.bulk += A * bulk_loss(n);
   }
+  e.stored += bank_stored_;
+  e.stored_initial += bank_initial_;
+  e.input += bank_input_;
+  e.convection += bank_conv_;
+  e.bulk += bank_bulk_;
   return e;
 }
 

@@ -114,6 +114,13 @@ class SurfaceHeat : public OdeSystem {
   /// contact). Holds until the next call. Collective (as are advance_to, set_temperature,
   /// stats): call it on every rank of the communicator.
   void set_forcing(const double* q_into_body, const unsigned char* in_contact);
+  /// Sets the area each owned node's column stands for (m^2, n_owned values, > 0): the weight
+  /// of its heat in energy() and the capacity of its row in the lateral conduction (L = K / A).
+  /// The default is the lumped area of the surface (node_surface_area() at construction). The
+  /// totals stay continuous: what a column holds, took in and lost so far keeps the old weight
+  /// (banked), and only what follows is weighted by the new area. Takes effect with the next
+  /// set_forcing (which restarts CVODE when an area changed on any rank).
+  void set_node_area(const double* area);
   /// Integrates to exactly t >= time() (stop time t).
   void advance_to(double t);
   /// Sets every cell of node n to T_node[n] (n_owned values) and restarts CVODE at time();
@@ -128,8 +135,11 @@ class SurfaceHeat : public OdeSystem {
 
   double time() const { return cvode_->time(); }
   int num_owned() const { return n_owned_; }
-  const double* surface_temperature() const { return Ts_.data(); }    ///< n_owned, K
-  const double* node_surface_area() const { return L_.area.data(); }  ///< n_owned, m^2
+  const double* surface_temperature() const { return Ts_.data(); }  ///< n_owned, K
+  /// the area each column stands for (set_node_area; initially the lumped area), n_owned, m^2
+  const double* node_surface_area() const { return L_.area.data(); }
+  /// the lumped nodal area of the surface in its reference configuration, n_owned, m^2
+  const double* lumped_area() const { return A_lumped_.data(); }
   /// cell mean temperature of node n, cell j (0 at the surface), K
   double cell_temperature(int n, int j) const;
   int cells() const { return nT_; }
@@ -180,6 +190,11 @@ class SurfaceHeat : public OdeSystem {
   double s0_ = 1, s1_ = 0, sq_ = 0;    ///< T_s = s0 T_0 + s1 T_1 + sq F_{-1/2}
   std::vector<double> q_, h_, Ta_;     ///< forcing per node: flux, exchange coefficient, ambient T
   std::vector<double> input_, E_initial_, Ts_;
+  std::vector<double> A_lumped_;  ///< the surface's lumped nodal areas
+  std::vector<double> K_;         ///< K_nm of the lateral rows (L_.value = K_ / L_.area)
+  /// banked parts of the totals (J): (A_old - A_new) x the per-area value at each area change
+  double bank_stored_ = 0, bank_initial_ = 0, bank_input_ = 0, bank_conv_ = 0, bank_bulk_ = 0;
+  bool area_changed_ = false;         ///< set_node_area changed an area since the last set_forcing
   bool exchange_ = false;             ///< call ghost_update_ at every evaluation
   std::vector<double> scratch_;       ///< node values with ghosts
   std::vector<double> cp_, inv_den_;  ///< Thomas factors of the column blocks

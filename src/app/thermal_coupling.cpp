@@ -142,6 +142,8 @@ ThermalCoupling::ThermalCoupling(const Json& th, const Mesh& mesh,
   if (size > 1) gu = [this](double* v, int nc) { ghost_update(v, nc); };
   heat_ = std::make_unique<thermal::SurfaceHeat>(set, topo, comm_, gu);
   last_E_.assign(n_owned_, 0.0);
+  last_EA_.assign(n_owned_, 0.0);
+  W_.assign(heat_->lumped_area(), heat_->lumped_area() + n_owned_);
   q_.assign(n_owned_, 0.0);
   contact_flag_.assign(n_owned_, 0);
 }
@@ -171,17 +173,26 @@ void ThermalCoupling::sync(double t, const ContactPair& contact, double* T_node)
   if (!(dt > 0)) return;
   const auto w0 = std::chrono::steady_clock::now();
   const auto& E = contact.dissipated();
+  const auto& EA = contact.dissipated_per_area();
   const auto& st = contact.status();
-  const double* A = heat_->node_surface_area();
+  const double* A_lumped = heat_->lumped_area();
   double dE_sum = 0;
   for (int k = 0; k < n_owned_; ++k) {
     const int s = slave_of_[k];
     const double dE = E[s] - last_E_[k];
+    const double dEA = EA[s] - last_EA_[k];  // sum of the steps' dE / A_contact
     last_E_[k] = E[s];
+    last_EA_[k] = EA[s];
     dE_sum += dE;
-    q_[k] = beta_ * dE / (dt * A[k]);
+    // The column stands for the node's contact area of the interval, W = dE / sum(dE / A):
+    // its flux is beta sum(dE / A) / dt, the response to the heat over the area in contact,
+    // and W q dt = beta dE enters the body exactly. A node that did not dissipate keeps its
+    // area. The floor keeps a just-touching node from taking the heat of a point.
+    if (dE > 0 && dEA > 0) W_[k] = std::max(dE / dEA, kAreaFloor * A_lumped[k]);
+    q_[k] = dE > 0 ? beta_ * dE / (dt * W_[k]) : 0.0;
     contact_flag_[k] = st[s] != 0;
   }
+  heat_->set_node_area(W_.data());
   heat_->set_forcing(q_.data(), contact_flag_.data());
   heat_->advance_to(t);
   const double* Ts = heat_->surface_temperature();
@@ -213,11 +224,13 @@ void ThermalCoupling::save_state(std::vector<double>& buf) const {
                          totals_.dissipation, totals_.heat_into_body, totals_.heat_to_road,
                          totals_.losses, totals_.input, wall_});
   buf.insert(buf.end(), last_E_.begin(), last_E_.end());
+  buf.insert(buf.end(), last_EA_.begin(), last_EA_.end());
+  buf.insert(buf.end(), W_.begin(), W_.end());
   heat_->save_state(buf);
 }
 
 void ThermalCoupling::load_state(const std::vector<double>& buf, std::size_t& pos, double* T_node) {
-  if (pos + 12 + last_E_.size() > buf.size())
+  if (pos + 12 + 3 * last_E_.size() > buf.size())
     throw std::runtime_error("checkpoint: coupling state truncated");
   const double* b = buf.data() + pos;
   t_last_ = b[0];
@@ -229,8 +242,10 @@ void ThermalCoupling::load_state(const std::vector<double>& buf, std::size_t& po
   totals_ = {b[6], b[7], b[8], b[9], b[10]};
   wall_ = b[11];
   pos += 12;
-  std::copy(buf.begin() + pos, buf.begin() + pos + last_E_.size(), last_E_.begin());
-  pos += last_E_.size();
+  for (auto* v : {&last_E_, &last_EA_, &W_}) {
+    std::copy(buf.begin() + pos, buf.begin() + pos + v->size(), v->begin());
+    pos += v->size();
+  }
   heat_->load_state(buf, pos);
   const double* Ts = heat_->surface_temperature();
   for (int k = 0; k < n_owned_; ++k) T_node[mesh_node_[k]] = Ts[k];

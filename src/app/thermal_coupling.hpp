@@ -3,16 +3,19 @@
 // CVODE) to the explicit mechanics and its friction (DESIGN 1.6, docs/thermal.md).
 //
 // Every coupling interval the mechanics hands over, per owned slave node n, the frictional
-// energy dissipated since the last sync, dE_n (J); the mean power of the interval P_n = dE_n / dt
-// enters the rubber as q_n = beta P_n / A_n (W/m^2) and (1 - beta) P_n goes to the road. CVODE
-// then advances to the same time with q_n held constant (stop time = sync time, so it never
-// steps across a change of the forcing), and the new surface temperatures feed mu(p, v, T) of
-// the next interval (a lag of one interval: docs/thermal.md measures its error).
+// energy dissipated since the last sync, dE_n (J), and the sum over the interval's steps of
+// the dissipation divided by the node's contact area of that step, dE_n/A_n (J/m^2; the area
+// that gives the node's pressure, pcam or nodal). The rubber takes q_n = beta sum(dE/A) / dt
+// (W/m^2), the response to the heat over the area in contact, and (1 - beta) dE_n goes to the
+// road. CVODE then advances to the same time with q_n held constant (stop time = sync time, so
+// it never steps across a change of the forcing), and the new surface temperatures feed
+// mu(p, v, T) of the next interval (a lag of one interval: docs/thermal.md measures its error).
 //
-// A_n is the thermal surface's lumped nodal area (reference configuration): the same at every
-// sync, so that the heat stored in a column keeps its weight and the energy closes, with
-// dissipation = stored heat + heat to road + losses to CVODE's tolerance. For a node inside
-// the contact patch it equals the nodal and PCAM areas of the undeformed flat face.
+// The column of node n stands for W_n = dE_n / sum(dE/A), the node's contact area over the
+// interval (set_node_area; the lumped surface area until the node first dissipates), so that
+// W_n q_n dt = beta dE_n enters the body exactly. The heat a column holds keeps the weight
+// it was stored with (docs/theory.md), and the energy closes: dissipation = stored heat +
+// heat to road + losses to CVODE's tolerance.
 //
 // MPI: the thermal nodes are the slave nodes this rank owns, plus ghost copies of the slave
 // nodes of every slave quad that touches them (built from the global mesh, which every rank
@@ -77,7 +80,9 @@ class ThermalCoupling {
   int n_owned_ = 0;
   std::vector<int> slave_of_;   ///< thermal node (owned) -> contact slave index
   std::vector<int> mesh_node_;  ///< thermal node (owned) -> local mesh node
-  std::vector<double> last_E_, q_;
+  /// smallest column area, as a fraction of the lumped area
+  static constexpr double kAreaFloor = 1e-2;
+  std::vector<double> last_E_, last_EA_, W_, q_;
   std::vector<unsigned char> contact_flag_;
   double t_last_ = 0;
   // ghost exchange: per rank, thermal indices to send / ghost slots to receive
