@@ -43,6 +43,11 @@ endforeach()
 add_test(NAME regression_install_deps
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/test_install_deps.sh)
 set_tests_properties(regression_install_deps PROPERTIES LABELS regression TIMEOUT 60)
+# ParaView (pvpython) reads fields.xdmf and finds every stress and vector component by name.
+add_test(NAME regression_paraview_labels
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/test_paraview_labels.py
+                 $<TARGET_FILE:grip> ${PROJECT_BINARY_DIR}/test_tmp/paraview_labels)
+set_tests_properties(regression_paraview_labels PROPERTIES LABELS regression TIMEOUT 300)
 file(GLOB mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_*.cpp)
 foreach(src ${mpi_tests})
   get_filename_component(n ${src} NAME_WE)

@@ -570,19 +570,23 @@ void Simulation::write_frame(double t) {
   t_output_.start();
   const int n = lm_.num_local();
   const int ne = block_->num_elements();
-  std::vector<double> stress(6 * size_t(ne)), sed(ne);
-  block_->element_fields(u_.data(), stress.data(), sed.data());
-  // XDMF's Tensor6 order is xx xy xz yy yz zz; element_fields gives xx yy zz xy yz xz
+  std::vector<double> sym(6 * size_t(ne)), stress(9 * size_t(ne)), sed(ne);
+  block_->element_fields(u_.data(), sym.data(), sed.data());
+  // element_fields gives xx yy zz xy yz xz. Written as the full 3 x 3 tensor, row-major (XDMF
+  // "Tensor", for ParaView's tensor filters; its readers label the components 0..8), and as
+  // the six named scalars stress_xx ... stress_xz that every reader shows by name. (A symmetric
+  // "Tensor6" is stored xx xy xz yy yz zz by the XDMF convention but labelled XX YY ZZ XY YZ XZ
+  // by ParaView's Xdmf3 reader: its "ZZ" would show a shear stress.)
   for (int e = 0; e < ne; ++e) {
-    double* s = &stress[6 * size_t(e)];
-    const double t[6] = {s[0], s[3], s[5], s[1], s[4], s[2]};
-    std::copy(t, t + 6, s);
+    const double* a = &sym[6 * size_t(e)];
+    const double t[9] = {a[0], a[3], a[5], a[3], a[1], a[4], a[5], a[4], a[2]};
+    std::copy(t, t + 9, &stress[9 * size_t(e)]);
   }
   // on one rank these are the local arrays themselves; on more, rank 0's gathered copies
   std::vector<double> bu, bv, bs, bw, bc;
   const double* U = ex_->gather_nodes(u_.data(), 3, bu);
   const double* V = ex_->gather_nodes(v_.data(), 3, bv);
-  const double* S = ex_->gather_elements(stress.data(), 6, bs);
+  const double* S = ex_->gather_elements(stress.data(), 9, bs);
   const double* W = ex_->gather_elements(sed.data(), 1, bw);
   // contact fields on local nodes: status, p, A, p_nodal, A_nodal, mu, slip rate, energy
   // density, energy, road-facing area (gathered only when the scene has contact; otherwise
@@ -632,7 +636,16 @@ void Simulation::write_frame(double t) {
         {"slip_rate", 1, C(6)},          {"surface_temperature", 1, temp.data()},
         {"frictional_energy", 1, C(8)},  {"frictional_energy_density", 1, C(7)},
         {"road_facing_area", 1, C(9)}};
-    std::vector<FieldsWriter::Field> ef = {{"stress", 6, S}, {"strain_energy_density", 1, W}};
+    const int NE = lm_.global_elements;
+    static const std::pair<const char*, int> kPart[6] = {{"stress_xx", 0}, {"stress_yy", 4},
+                                                         {"stress_zz", 8}, {"stress_xy", 1},
+                                                         {"stress_yz", 5}, {"stress_xz", 2}};
+    std::vector<std::vector<double>> parts(6, std::vector<double>(NE));
+    for (int k = 0; k < 6; ++k)
+      for (int e = 0; e < NE; ++e) parts[k][e] = S[9 * size_t(e) + kPart[k].second];
+    std::vector<FieldsWriter::Field> ef = {{"stress", 9, S}};
+    for (int k = 0; k < 6; ++k) ef.push_back({kPart[k].first, 1, parts[k].data()});
+    ef.push_back({"strain_energy_density", 1, W});
     fields_->write_frame(t, nf, ef);
   }
   t_output_.stop();

@@ -169,9 +169,9 @@ const char* attribute_type(int components) {
     case 3:
       return "Vector";
     case 6:
-      return "Tensor6";  // XDMF order: xx xy xz yy yz zz
+      return "Tensor6";  // XDMF order xx xy xz yy yz zz, which ParaView labels XX YY ZZ XY YZ XZ
     case 9:
-      return "Tensor";
+      return "Tensor";  // row-major xx xy xz yx yy yz zx zy zz
   }
   return nullptr;
 }

@@ -252,7 +252,7 @@ TEST(Cli, ShortRunWritesEveryOutput) {
   EXPECT_EQ(h.rows.front()[h.col("time")], 0.0);
   EXPECT_NEAR(h.rows.back()[h.col("time")], 0.0005, 1e-15);
 
-  // fields: HDF5 file and an XDMF index naming every DESIGN field
+  // fields: HDF5 file and an XDMF index naming every field of the output contract
   ASSERT_TRUE(fs::exists(out / "fields.h5"));
   EXPECT_EQ(slurp(out / "fields.h5").substr(0, 8), std::string("\x89HDF\r\n\x1a\n", 8));
   ASSERT_TRUE(fs::exists(out / "fields.xdmf"));
@@ -261,7 +261,8 @@ TEST(Cli, ShortRunWritesEveryOutput) {
   for (const char* f :
        {"displacement", "velocity", "contact_status", "contact_pressure", "contact_area",
         "contact_pressure_nodal", "contact_area_nodal", "friction_coefficient", "slip_rate",
-        "surface_temperature", "frictional_energy_density", "stress", "strain_energy_density"})
+        "surface_temperature", "frictional_energy", "frictional_energy_density", "road_facing_area",
+        "stress", "strain_energy_density"})
     EXPECT_NE(xdmf.find(std::string("Attribute Name=\"") + f + "\""), std::string::npos)
         << "fields.xdmf has no field " << f;
 
