@@ -1,4 +1,4 @@
-// The grip command line: run, check, schema, study, --version (DESIGN section 6).
+// The grip command line: run, check, schema, study, --version.
 // Exit codes: 0 ok, 1 anything else, 2 input error, 3 numerical failure; every non-zero exit of
 // `run` prints one line to stderr and leaves summary.json with the status.
 #include <unistd.h>
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   check->add_option("FILE", file, "Scene file (YAML)")->required();
   check->add_option("--set", sets, "Override a key");
   app.add_subcommand("schema", "Print the input reference (Markdown)");
-  auto* study = app.add_subcommand("study", "Error against run time over a sweep (DESIGN 7)");
+  auto* study = app.add_subcommand("study", "Error against run time over a sweep");
   study->add_option("FILE", file, "Study file (YAML, top-level key 'study')")->required();
   study->add_option("--output", output, "Output directory (overrides study.output)");
 

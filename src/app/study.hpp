@@ -1,7 +1,7 @@
 #pragma once
 // grip study: one scene over a sweep of keys, the error of one output quantity against an
-// analytic value, the finest run or its Richardson extrapolation, against the run time
-// (DESIGN section 7). The study file:
+// analytic value, the finest run or its Richardson extrapolation, against the run time.
+// The study file:
 //
 //   study:
 //     scene: ../examples/wave_1d.yaml        # relative to the study file

@@ -1,6 +1,6 @@
 #pragma once
 // ThermalCoupling: the staggered coupling of the surface heat equation (thermal/SurfaceHeat,
-// CVODE) to the explicit mechanics and its friction (DESIGN 1.6, docs/thermal.md).
+// CVODE) to the explicit mechanics and its friction (docs/theory.md section 5b, docs/thermal.md).
 //
 // Every coupling interval the mechanics hands over, per owned slave node n, the frictional
 // energy dissipated since the last sync, dE_n (J), and the sum over the interval's steps of

@@ -1,0 +1,35 @@
+#include "app/energy_ledger.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace grip {
+
+EnergyLedger::AtStep EnergyLedger::advance(double dt_prev, double dt_next, double external_prev,
+                                           double external_next, double viscous_prev,
+                                           double viscous_next, double frictional) {
+  FD_ += frictional;
+  AtStep a;
+  a.external_work = W_ + 0.5 * dt_prev * external_prev;
+  a.viscous = D_ + 0.5 * dt_prev * viscous_prev;
+  W_ += 0.5 * dt_prev * external_prev + 0.5 * dt_next * external_next;
+  D_ += 0.5 * dt_prev * viscous_prev + 0.5 * dt_next * viscous_next;
+  return a;
+}
+
+double EnergyLedger::error(int step, double KE, double IE, double contact, const AtStep& w) {
+  const double E = KE + IE + w.viscous + FD_ + contact - w.external_work;
+  if (step == 0) E0_ = E;
+  const double denom = std::max({KE, IE, std::abs(w.external_work)});
+  return denom > 0 ? std::abs(E - E0_) / denom : 0.0;
+}
+
+void EnergyLedger::save(std::vector<double>& buf) const {
+  buf.insert(buf.end(), {W_, D_, FD_, E0_});
+}
+
+void EnergyLedger::load(const double* b) {
+  W_ = b[0], D_ = b[1], FD_ = b[2], E0_ = b[3];
+}
+
+}  // namespace grip

@@ -1,0 +1,33 @@
+#pragma once
+// The energy bookkeeping of the explicit step (Belytschko, Liu & Moran 2000, section 6.2.3):
+// external work (ALLWK), viscous dissipation (ALLVD) by the trapezoidal rule on the powers at
+// the half steps, frictional dissipation (ALLFD) as it happened, and the balance error
+//   E_total = KE + IE + ALLVD + ALLFD + contact - ALLWK,
+//   energy_error = |E_total(t) - E_total(0)| / max(KE, IE, |ALLWK|).
+#include <vector>
+
+namespace grip {
+
+class EnergyLedger {
+ public:
+  /// The works at t(n), from the accumulated sums and the first half of this step.
+  struct AtStep {
+    double external_work = 0, viscous = 0;
+  };
+  /// One step: external and viscous powers (summed over ranks) with v(n-1/2) and v(n+1/2),
+  /// and the frictional energy dissipated in the step just ended. Returns the works at t(n)
+  /// and accumulates them to t(n+1/2) + the second half.
+  AtStep advance(double dt_prev, double dt_next, double external_prev, double external_next,
+                 double viscous_prev, double viscous_next, double frictional);
+  /// Balance error at t(n) (the first call sets E_total(0)).
+  double error(int step, double KE, double IE, double contact, const AtStep& w);
+  double frictional() const { return FD_; }
+  /// Checkpoint (in this order): W, D, FD, E0.
+  void save(std::vector<double>& buf) const;
+  void load(const double* b);
+
+ private:
+  double W_ = 0, D_ = 0, FD_ = 0, E0_ = 0;
+};
+
+}  // namespace grip

@@ -1,0 +1,96 @@
+#include "app/frame_output.hpp"
+
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+namespace grip {
+
+void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
+  const ElementBlock& block = src.block;
+  const LocalMesh& lm = src.lm;
+  NodeExchange& ex = src.ex;
+  ContactPair* contact = src.contact;
+  const int n = lm.num_local();
+  const int ne = block.num_elements();
+  std::vector<double> sym(6 * size_t(ne)), stress(9 * size_t(ne)), sed(ne);
+  block.element_fields(src.nf.u.data(), sym.data(), sed.data());
+  // element_fields gives xx yy zz xy yz xz. Written as the full 3 x 3 tensor, row-major (XDMF
+  // "Tensor", for ParaView's tensor filters; its readers label the components 0..8), and as
+  // the six named scalars stress_xx ... stress_xz that every reader shows by name. (A symmetric
+  // "Tensor6" is stored xx xy xz yy yz zz by the XDMF convention but labelled XX YY ZZ XY YZ XZ
+  // by ParaView's Xdmf3 reader: its "ZZ" would show a shear stress.)
+  for (int e = 0; e < ne; ++e) {
+    const double* a = &sym[6 * size_t(e)];
+    const double full[9] = {a[0], a[3], a[5], a[3], a[1], a[4], a[5], a[4], a[2]};
+    std::copy(full, full + 9, &stress[9 * size_t(e)]);
+  }
+  // on one rank these are the local arrays themselves; on more, rank 0's gathered copies
+  std::vector<double> bu, bv, bs, bw, bc;
+  const double* U = ex.gather_nodes(src.nf.u.data(), 3, bu);
+  const double* V = ex.gather_nodes(src.nf.v.data(), 3, bv);
+  const double* S = ex.gather_elements(stress.data(), 9, bs);
+  const double* W = ex.gather_elements(sed.data(), 1, bw);
+  // contact fields on local nodes: status, p, A, p_nodal, A_nodal, mu, slip rate, energy
+  // density, energy, road-facing area (gathered only when the scene has contact; otherwise
+  // every frame gets one zero field)
+  constexpr int kC = 10;
+  const double* CF = nullptr;
+  std::vector<double> cf;
+  if (contact) {
+    cf.assign(kC * size_t(n), 0.0);
+    contact->compute_other_area(lm.x0.data(), src.nf.u.data(),
+                                [&ex](double* a, int nc) { ex.sum_to_owned(a, nc); });
+    const auto& nodes = contact->slave_nodes();
+    for (int s = 0; s < contact->num_slave(); ++s) {
+      if (!contact->owned(s)) continue;
+      double* c = &cf[kC * size_t(nodes[s])];
+      c[0] = contact->status()[s];
+      c[1] = contact->pressure_pcam()[s];
+      c[2] = contact->area_pcam()[s];
+      c[3] = contact->pressure_nodal()[s];
+      c[4] = contact->area_nodal()[s];
+      c[5] = contact->mu()[s];
+      c[6] = contact->slip_rate()[s];
+      c[7] = contact->energy_density(s);
+      c[8] = contact->dissipated()[s];
+      c[9] = contact->road_facing_area(s);
+    }
+    CF = ex.gather_nodes(cf.data(), kC, bc);
+  }
+  // surface temperature: T_node_ of the owned nodes (thermal.initial_temperature off the surface)
+  std::vector<double> bt;
+  const double* TN = src.T_node ? ex.gather_nodes(src.T_node, 1, bt) : nullptr;
+  if (ex.rank() == 0) {
+    const int N = lm.global_nodes;
+    std::vector<double> temp(N, contact ? src.T0 : 0.0);
+    if (TN)
+      for (int i = 0; i < N; ++i) temp[i] = TN[i];
+    std::vector<std::vector<double>> c(contact ? kC : 1, std::vector<double>(N, 0.0));
+    if (contact)
+      for (int i = 0; i < N; ++i)
+        for (int k = 0; k < kC; ++k) c[k][i] = CF[kC * size_t(i) + k];
+    auto C = [&](int k) { return c[contact ? k : 0].data(); };
+    std::vector<FieldsWriter::Field> nf = {
+        {"displacement", 3, U},          {"velocity", 3, V},
+        {"contact_status", 1, C(0)},     {"contact_pressure", 1, C(1)},
+        {"contact_area", 1, C(2)},       {"contact_pressure_nodal", 1, C(3)},
+        {"contact_area_nodal", 1, C(4)}, {"friction_coefficient", 1, C(5)},
+        {"slip_rate", 1, C(6)},          {"surface_temperature", 1, temp.data()},
+        {"frictional_energy", 1, C(8)},  {"frictional_energy_density", 1, C(7)},
+        {"road_facing_area", 1, C(9)}};
+    const int NE = lm.global_elements;
+    static const std::pair<const char*, int> kPart[6] = {{"stress_xx", 0}, {"stress_yy", 4},
+                                                         {"stress_zz", 8}, {"stress_xy", 1},
+                                                         {"stress_yz", 5}, {"stress_xz", 2}};
+    std::vector<std::vector<double>> parts(6, std::vector<double>(NE));
+    for (int k = 0; k < 6; ++k)
+      for (int e = 0; e < NE; ++e) parts[k][e] = S[9 * size_t(e) + kPart[k].second];
+    std::vector<FieldsWriter::Field> ef = {{"stress", 9, S}};
+    for (int k = 0; k < 6; ++k) ef.push_back({kPart[k].first, 1, parts[k].data()});
+    ef.push_back({"strain_energy_density", 1, W});
+    writer->write_frame(t, nf, ef);
+  }
+}
+
+}  // namespace grip
