@@ -1,4 +1,4 @@
-// Contact + PCAM cost per step (issue 3 point 9): ContactPair::apply on the bottom surface of a
+// Contact + PCAM cost per step: ContactPair::apply on the bottom surface of a
 // 40 x 40 x 20 block pressed 1 um into a plane, against the element kernel on the same mesh.
 // Reports time per slave node and per element.
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Thermal cost per coupling (thermal issue, benchmark): SurfaceHeat::advance_to over 1 ms of a
+// Thermal cost per coupling: SurfaceHeat::advance_to over 1 ms of a
 // square surface of n x n nodes (0.5 mm spacing), 20 graded cells per column (the scene
 // defaults: depth 2 mm, grading 1.2, rtol 1e-6, atol 1e-8), under a rolling contact: a band
 // of 2e5 W/m^2 a quarter of the surface wide moves by one node every coupling interval of

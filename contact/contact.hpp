@@ -1,6 +1,6 @@
 // contact — rigid analytical master surfaces (plane, cylinder), slave topology of mesh
 // surfaces, node-to-surface penalty with elastic-stick friction, the pressure-dependent friction
-// law of seed eq. 1 and the nodal contact areas `nodal` and `pcam` (DESIGN 1.3-1.5).
+// law of the PCAM paper's eq. 1 and the nodal contact areas `nodal` and `pcam`.
 // Built only when a scene has a `contact` block. Depends on the core (src/) only.
 #pragma once
 

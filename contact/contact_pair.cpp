@@ -1,6 +1,6 @@
 // Node-to-rigid-surface penalty contact with elastic-stick Coulomb friction (Wriggers,
 // Computational Contact Mechanics, 2nd ed., sections 5.2 and 10.4) and the nodal contact areas
-// of DESIGN 1.5: `nodal` (Abaqus' VFRIC area, seed Figure 2b) and `pcam` (seed Figure 2c).
+// `nodal` (Abaqus' VFRIC area, PCAM paper Figure 2b) and `pcam` (PCAM paper Figure 2c).
 #include "contact/contact_pair.hpp"
 
 #include <algorithm>
@@ -120,11 +120,12 @@ double ContactPair::stable_step(double dt_e) const {
 //        projected on it; r_f = 1 for a face whose outward normal is within 45 degrees of
 //        -n_m, 0 beyond 60 degrees (smooth between), so that a side face tilted by bulging
 //        does not count (output only: the frictional energy density);
-// pcam:  A_s = sum_f w(phi_f) |a_f . n_m(s)| / 4 with w = exp(alpha (phi - 1)) (seed eq. 3),
-//        n_m(s) the master normal at s's contact point and phi_f the mean contact share of
-//        f's nodes. The seed counts a node as in contact or not (phi in {0, 1/4, .., 1}); here
-//        the share c falls smoothly from 1 at g <= 0 to 0 at g = pcam_gap x face length, so
-//        that the area is a continuous function of the positions (docs/theory.md).
+// pcam:  A_s = sum_f w(phi_f) |a_f . n_m(s)| / 4 with w = exp(alpha (phi - 1)) (PCAM paper
+//        eq. 3), n_m(s) the master normal at s's contact point and phi_f the mean contact
+//        share of f's nodes. The paper counts a node as in contact or not (phi in
+//        {0, 1/4, .., 1}); here the share c falls smoothly from 1 at g <= 0 to 0 at
+//        g = pcam_gap x face length, so that the area is a continuous function of the
+//        positions (docs/theory.md).
 void ContactPair::areas(const double* x0, const double* u, bool pcam, const Assemble& assemble) {
   const int nc = pcam ? 3 : 2;
   std::fill(scratch_.begin(), scratch_.begin() + size_t(nc) * num_local_, 0.0);

@@ -1,5 +1,5 @@
 #pragma once
-// ContactPair: slave surfaces of the mesh against one rigid master surface (DESIGN 1.3-1.5).
+// ContactPair: slave surfaces of the mesh against one rigid master surface.
 //
 // Contract of apply() at time t(n): in are the local positions x(n) = x0 + u(n), velocities
 // v(n-1/2), the previous step dt(n-1/2) and the node temperatures; out are the contact forces

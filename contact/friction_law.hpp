@@ -1,5 +1,5 @@
 #pragma once
-// The rubber friction law of seed eq. (1) (DESIGN 1.4):
+// The rubber friction law of eq. (1) of the PCAM paper (Cho 2007, docs/theory.md):
 //   mu = min(mu_max, mu0 (max(p, p_floor) / p_ref)^-k f(v, T))
 // with the rate-temperature factor f:
 //   none         f = 1

@@ -1,5 +1,5 @@
 #pragma once
-// Rigid analytical master surfaces with a prescribed rigid motion (DESIGN 1.3):
+// Rigid analytical master surfaces with a prescribed rigid motion:
 //   plane    (point p, unit normal n): gap g = (x - p(t)) . n, the body on the side n points to
 //   cylinder (axis point c, unit axis a, radius R; contact on the outside): with
 //            r = (x - c(t)) - ((x - c(t)) . a) a, g = |r| - R, n = r / |r|

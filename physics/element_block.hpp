@@ -3,7 +3,7 @@
 // elements. Chosen once per block; the element loop is a template over the material, so there
 // is no virtual call or branch on the model per element.
 //
-// Contract of internal_forces (central difference, DESIGN 1.1): in are the nodal displacement
+// Contract of internal_forces (central difference): in are the nodal displacement
 // u(n) and velocity v(n-1/2) on the rank's local (owned + ghost) nodes; out is the internal
 // force f_int(n) added into f (same node indexing), plus the block's stable step at t(n), the
 // bulk-viscosity dissipation rate and, when asked, the strain and hourglass energies.

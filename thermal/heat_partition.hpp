@@ -1,5 +1,5 @@
 #pragma once
-// Share beta of the frictional power that enters the rubber (DESIGN 1.6). The caller passes
+// Share beta of the frictional power that enters the rubber. The caller passes
 // q_n = beta P_n / A_n to SurfaceHeat; the rest, (1 - beta) P_n, goes to the road.
 //
 //   fixed:       beta as given,

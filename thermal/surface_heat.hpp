@@ -1,5 +1,5 @@
 #pragma once
-// SurfaceHeat: the surface heat equation on the slave nodes (DESIGN 1.6, docs/thermal.md).
+// SurfaceHeat: the surface heat equation on the slave nodes (docs/thermal.md).
 //
 // Contract. Unknowns per owned surface node n, per unit area (node-major, the column
 // contiguous): the cell temperatures T_{n,j} (`columns`: `cells` graded cells, `layer`: one
@@ -19,10 +19,10 @@
 //     dz_{j+1})/2), F_{N-1/2} = 0 (insulated bottom);
 //   layer: rho c h dT/dt = q + h_c (T_air - T) - H (T - T0) - k h (L T)_n;
 // L = the surface FE Laplacian divided by the lumped nodal area (surface_laplacian.hpp),
-// applied to every cell layer with conductance k dz_j. DESIGN 1.6 lets only the top cells
-// exchange heat; coupling every layer is a deliberate extension: the lateral conductance of a
-// column then does not depend on the grading, and dT_j/dt has the lateral term -kappa L T_j
-// on every layer (kappa = k / (rho c)), the 3-D heat equation's in-plane part.
+// applied to every cell layer with conductance k dz_j. The simplest model lets only the top
+// cells exchange heat; coupling every layer is a deliberate extension: the lateral conductance
+// of a column then does not depend on the grading, and dT_j/dt has the lateral term
+// -kappa L T_j on every layer (kappa = k / (rho c)), the 3-D heat equation's in-plane part.
 //
 // The surface temperature T_s is the value at z = 0 of the quadratic that has the cell means
 // of the top two cells and the slope -F_{-1/2}/k there (second-order accurate; with one cell:

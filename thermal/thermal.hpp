@@ -1,4 +1,4 @@
-// thermal — the surface heat equation on the slave nodes (DESIGN 1.6, docs/thermal.md): a 1-D
+// thermal — the surface heat equation on the slave nodes (docs/thermal.md): a 1-D
 // finite-volume conduction column per node (`columns`) or one lumped layer (`layer`), lateral
 // conduction by the surface FE Laplacian of the slave quads, convection to air, integrated with
 // SUNDIALS CVODE (BDF; KLU, band or preconditioned SPGMR) behind an RAII wrapper, and the heat

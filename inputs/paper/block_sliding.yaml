@@ -1,4 +1,4 @@
-# What it shows (seed section 3.2, Figures 10-11): the friction coefficient of a sliding rubber
+# What it shows (PCAM paper 3.2, Figures 10-11): the friction coefficient of a sliding rubber
 # block against its normal load, for a coarse and a fine side mesh, with and without PCAM.
 # The block of block_normal_load.yaml is pressed (smooth step over 2 ms, plate held in x and
 # y), then the road slides in x at 1 m/s (from 2 to 2.5 ms); mu = 0.6 (p/p_ref)^-0.1. The
@@ -9,7 +9,7 @@
 # 8 bar (--set scene.constraints.top_plate.force=[0,0,-F], F = 40 ... 320 N).
 # How long it runs: under a second (8 x 8 x 3) to about 2 minutes (24 x 24 x 9) on one core.
 scene:
-  title: Seed 3.2 - sliding rubber block, friction against normal load
+  title: PCAM paper 3.2 - sliding rubber block, friction against normal load
   mesh: {generator: box, size: [0.020, 0.020, 0.010], cells: [8, 8, 3]}
   material: {model: neo_hookean, density: 1100.0, C10: 0.5e6, bulk_modulus: 50.0e6}
   element: {formulation: fbar}

@@ -1,4 +1,4 @@
-# What it shows (seed section 2.1, Figures 5-7): the choice of the PCAM exponent alpha. A
+# What it shows (PCAM paper 2.1, Figures 5-7): the choice of the PCAM exponent alpha. A
 # tapered block (bottom 20 x 20 mm, top 26 x 26 mm, 10 mm high: its side walls overhang, so
 # that under a high load they fold onto the road) slides on the road at 1 m/s;
 # scripts/pcam_studies compares the friction coefficient of a coarse and a fine mesh for
@@ -6,7 +6,7 @@
 # block_sliding.yaml (above the threshold of the friction-induced mode).
 # How long it runs: about a second (coarse) to about 2 minutes (24 x 24 x 9) on one core.
 scene:
-  title: Seed 2.1 - tapered block, PCAM alpha study
+  title: PCAM paper 2.1 - tapered block, PCAM alpha study
   mesh: {generator: tapered_block, size: [0.020, 0.020, 0.010], top_size: [0.026, 0.026], cells: [8, 8, 3]}
   material: {model: neo_hookean, density: 1100.0, C10: 0.5e6, bulk_modulus: 50.0e6}
   element: {formulation: fbar}

@@ -1,4 +1,4 @@
-# What it shows (issue 5 point 4): sliding at 30 m/s with frictional heating (WLF-Savkoor): flash temperatures of tens of kelvin within milliseconds. How long: ~2 s.
+# What it shows: sliding at 30 m/s with frictional heating (WLF-Savkoor): flash temperatures of tens of kelvin within milliseconds. How long: ~2 s.
 scene:
   title: Stress - 30 m/s with heating
   mesh: {generator: box, size: [0.020, 0.020, 0.010], cells: [6, 6, 2]}

@@ -1,4 +1,4 @@
-# What it shows (issue 5 point 4): a normal load of 12 bar (480 N on 20 x 20 mm): the side walls bulge onto the road while the block slides at 1 m/s. Finishes; how long: ~1 s.
+# What it shows: a normal load of 12 bar (480 N on 20 x 20 mm): the side walls bulge onto the road while the block slides at 1 m/s. Finishes; how long: ~1 s.
 scene:
   title: Stress - 12 bar normal load, sliding
   mesh: {generator: box, size: [0.020, 0.020, 0.010], cells: [6, 6, 2]}

@@ -1,4 +1,4 @@
-# What it shows (issue 5 point 4): near-incompressible rubber, K/G = 5000 (K = 5 GPa, G = 1 MPa), F-bar, pressed and sliding: the dilatational wave sets a step 70 times below the shear one. How long: ~10 s.
+# What it shows: near-incompressible rubber, K/G = 5000 (K = 5 GPa, G = 1 MPa), F-bar, pressed and sliding: the dilatational wave sets a step 70 times below the shear one. How long: ~10 s.
 scene:
   title: Stress - K/G = 5000
   mesh: {generator: box, size: [0.020, 0.020, 0.010], cells: [6, 6, 2]}

@@ -1,4 +1,4 @@
-# What it shows (issue 5 point 4): PCAM with alpha = 1000: a face counts only when all its nodes are in contact (w(3/4) = exp(-250)). How long: ~1 s.
+# What it shows: PCAM with alpha = 1000: a face counts only when all its nodes are in contact (w(3/4) = exp(-250)). How long: ~1 s.
 scene:
   title: Stress - pcam_alpha 1000
   mesh: {generator: box, size: [0.020, 0.020, 0.010], cells: [6, 6, 2]}

@@ -1,4 +1,4 @@
-# What it shows (issue 5 point 4): a steep pressure exponent k = 0.6 with a tiny pressure floor (1 Pa): mu = (p/p_ref)^-0.6 becomes large where p is small, capped by mu_max. How long: ~1 s.
+# What it shows: a steep pressure exponent k = 0.6 with a tiny pressure floor (1 Pa): mu = (p/p_ref)^-0.6 becomes large where p is small, capped by mu_max. How long: ~1 s.
 scene:
   title: Stress - k = 0.6, p_floor 1 Pa
   mesh: {generator: box, size: [0.020, 0.020, 0.010], cells: [6, 6, 2]}

@@ -1,4 +1,4 @@
-# What it shows (issue 5 point 4): penalty_scale 1e4: a contact 1000 times stiffer than the default; the stable step follows (1/dt^2 = 1/dt_e^2 + 1/dt_c^2). How long: ~10 s.
+# What it shows: penalty_scale 1e4: a contact 1000 times stiffer than the default; the stable step follows (1/dt^2 = 1/dt_e^2 + 1/dt_c^2). How long: ~10 s.
 scene:
   title: Stress - penalty_scale 1e4
   mesh: {generator: box, size: [0.020, 0.020, 0.010], cells: [6, 6, 2]}

@@ -1,4 +1,4 @@
-# What it shows (issue 5 point 4): thermal columns graded to a first cell of 7e-12 m (40 cells, grading 1.6, 2 mm): stiffness ratio ~1e17, integrated by BDF. How long: ~2 s.
+# What it shows: thermal columns graded to a first cell of 7e-12 m (40 cells, grading 1.6, 2 mm): stiffness ratio ~1e17, integrated by BDF. How long: ~2 s.
 scene:
   title: Stress - sub-nanometre first cells
   mesh: {generator: box, size: [0.020, 0.020, 0.010], cells: [6, 6, 2]}

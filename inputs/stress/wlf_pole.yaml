@@ -1,4 +1,4 @@
-# What it shows (issue 5 point 4): the WLF shift near its pole: T_ref = T0 + 100 K, so T - T_ref = -100 K against the pole -C2 = -101.6 K (log10 a_T = +553 at the start); heating moves away from the pole. How long: ~2 s.
+# What it shows: the WLF shift near its pole: T_ref = T0 + 100 K, so T - T_ref = -100 K against the pole -C2 = -101.6 K (log10 a_T = +553 at the start); heating moves away from the pole. How long: ~2 s.
 scene:
   title: Stress - WLF near its pole
   mesh: {generator: box, size: [0.020, 0.020, 0.010], cells: [6, 6, 2]}

@@ -1,8 +1,8 @@
-# What it shows: error against run time of the coupled mu-T case against the coupling interval
-# (issue 5 study 3): the heated strip with the WLF-Savkoor law of the Volterra test, mean
-# contact temperature at 20 ms, against the Richardson extrapolation (first order: the
-# temperature in mu lags by one interval, tests/verification/test_thermal_coupling.cpp); CVODE
-# at rtol 1e-9 so that its error (rtol T) stays below the coupling error.
+# What it shows: error against run time of the coupled mu-T case against the coupling interval:
+# the heated strip with the WLF-Savkoor law of the Volterra test, mean contact temperature at
+# 20 ms, against the Richardson extrapolation (first order: the temperature in mu lags by one
+# interval, tests/verification/test_thermal_coupling.cpp); CVODE at rtol 1e-9 so that its
+# error (rtol T) stays below the coupling error.
 # Run: build/grip study inputs/studies/coupling_interval.yaml   (a few seconds)
 study:
   title: Coupled mu-T, coupling interval

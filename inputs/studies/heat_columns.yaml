@@ -1,7 +1,7 @@
-# What it shows: error against run time of the surface temperature under column refinement
-# (issue 5 study 2a): uniform cells (grading 1) over 1 mm, mean contact temperature at 20 ms,
-# against the Richardson extrapolation of the two finest runs (second order: the surface value
-# is reconstructed to second order, docs/thermal.md).
+# What it shows: error against run time of the surface temperature under column refinement:
+# uniform cells (grading 1) over 1 mm, mean contact temperature at 20 ms, against the
+# Richardson extrapolation of the two finest runs (second order: the surface value is
+# reconstructed to second order, docs/thermal.md).
 # Run: build/grip study inputs/studies/heat_columns.yaml   (about 10 s)
 study:
   title: Heated strip, column refinement

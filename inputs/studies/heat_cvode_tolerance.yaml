@@ -1,5 +1,5 @@
-# What it shows: error against run time of the surface temperature against CVODE's tolerance
-# (issue 5 study 2b), mean contact temperature at 20 ms against the tightest run.
+# What it shows: error against run time of the surface temperature against CVODE's tolerance,
+# mean contact temperature at 20 ms against the tightest run.
 # Run: build/grip study inputs/studies/heat_cvode_tolerance.yaml   (a few seconds)
 study:
   title: Heated strip, CVODE tolerance

@@ -1,4 +1,4 @@
-# What it shows: error against run time of the 1-D wave under mesh refinement (issue 5 study 1):
+# What it shows: error against run time of the 1-D wave under mesh refinement:
 # the work of the drive at 1.8 ms against the exact rho c A v0^2 t = 1.8e-6 J.
 # Run: build/grip study inputs/studies/wave_1d_mesh.yaml   (a few seconds)
 study:

@@ -1,5 +1,5 @@
-# What it shows (issue 4 point 9): frictional heating changes the friction during sliding. The
-# seed's tread block (20 x 20 x 10 mm, neo-Hookean, F-bar) is pressed with 120 N (0.3 MPa) and
+# What it shows: frictional heating changes the friction during sliding. The PCAM paper's
+# tread block (20 x 20 x 10 mm, neo-Hookean, F-bar) is pressed with 120 N (0.3 MPa) and
 # slides at 2 m/s for 50 ms. Friction mu = mu0 (p/p_ref)^-k f(a_T v) with the WLF-shifted
 # Savkoor curve: at 293 K the sliding speed sits a decade below the peak of f (v_m = 20 m/s);
 # heating lowers a_T, moves a_T v further from the peak and lowers mu. The frictional power

@@ -1,5 +1,5 @@
-// grip's scene schema: every key, its type, range, default, unit and doc string. DESIGN
-// section 4 is the stable vocabulary; keys marked "(grip)" are additions documented here.
+// grip's scene schema: every key, its type, range, default, unit and doc string. The unmarked
+// keys are the stable vocabulary; keys marked "(grip)" are additions documented here.
 #include "input/schema.hpp"
 
 namespace grip {
@@ -156,7 +156,8 @@ SchemaNode rigid_surface_schema() {
 
 SchemaNode friction_schema() {
   SchemaNode f = map_node(
-      "mu = mu0 (max(p, p_floor)/p_ref)^-k f(slip_rate, T), capped at mu_max (seed eq. 1).");
+      "mu = mu0 (max(p, p_floor)/p_ref)^-k f(slip_rate, T), capped at mu_max (the PCAM "
+      "paper, eq. 1).");
   f.add("mu0", real_node("Friction coefficient at p = p_ref.", 1.0).non_negative());
   f.add("p_ref", real_node("Reference pressure.", 0.3e6).positive().units("Pa"));
   f.add("k", real_node("Pressure exponent.", 0.0).range(0.0, 1.0));
@@ -188,8 +189,7 @@ SchemaNode friction_schema() {
 SchemaNode contact_schema() {
   SchemaNode c = map_node(
       "Node-to-surface penalty contact of mesh surfaces on one rigid surface. Absent: no "
-      "contact is built. (Validated; running it arrives with the contact issue: `grip run` "
-      "stops with an input error until then.)");
+      "contact is built.");
   c.if_given();
   c.add("slave", string_list_node("Slave surfaces of the mesh (`sides` = xmin+xmax+ymin+ymax).",
                                   std::vector<std::string>{"bottom"}));
@@ -329,8 +329,8 @@ SchemaNode build() {
             .units("K"));
   w.add("wlf_clamps",
         int_node("Stop when more than this many contact-node evaluations in one step had "
-                 "T - T_ref at or below the WLF pole -C2 (clamped, DESIGN 1.4); the default "
-                 "only counts them.",
+                 "T - T_ref at or below the WLF pole -C2 (clamped to 1 % of C2 above it); the "
+                 "default only counts them.",
                  1000000000)
             .range(0, 1e15));
   s.add("watchdog", w);

@@ -1,4 +1,4 @@
-// Reads the YAML scene with Teuchos' parser (the format DESIGN section 4 fixes) and converts
+// Reads the YAML scene with Teuchos' parser (the scene format of docs/input.md) and converts
 // the ParameterList to a JSON tree; Teuchos' multi-line exception texts become one line.
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_YamlParameterListCoreHelpers.hpp>

@@ -22,7 +22,7 @@ class HistoryWriter {
   size_t ncol_;
 };
 
-/// The columns of DESIGN section 5, in order; a scene adds its per-constraint columns after.
+/// The base columns of history.csv, in order; a scene adds its per-constraint columns after.
 const std::vector<std::string>& history_base_columns();
 
 }  // namespace grip

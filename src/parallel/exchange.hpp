@@ -1,5 +1,5 @@
 #pragma once
-// NodeExchange: the ghost exchange of DESIGN 1.7 over Tpetra. The owned map holds each rank's
+// NodeExchange: the ghost exchange between ranks over Tpetra. The owned map holds each rank's
 // owned nodes, the overlap map its owned + ghost nodes (the local numbering of LocalMesh);
 // Export(overlap -> owned, ADD) assembles forces and masses, Import(owned -> overlap) copies
 // the owners' values to the ghosts. Tpetra lives only in exchange.cpp; callers pass flat

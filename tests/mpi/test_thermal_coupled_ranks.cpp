@@ -1,4 +1,4 @@
-// Requirement (issue 4 point 8): a coupled thermal run on 2 ranks gives the 1-rank history
+// Requirement: a coupled thermal run on 2 ranks gives the 1-rank history
 // within the CVODE tolerance. Scene: a thin block (8 x 8 x 1 hex8) pressed onto a rotating drum,
 // so that the contact pressure, the frictional flux and the surface temperature vary across the
 // bottom (293.2 ... 300.7 K) and lateral conduction crosses the partition; mu depends on T

@@ -1,4 +1,4 @@
-// Requirement (thermal issue, MPI): SurfaceHeat on 2 ranks (N_Vector_Parallel, spgmr with the
+// Requirement: SurfaceHeat on 2 ranks (N_Vector_Parallel, spgmr with the
 // column block-Jacobi preconditioner, lateral conduction through a caller-supplied ghost
 // update) gives the surface temperatures of the 1-rank run. A hand-made strip of nx x ny nodes:
 // rank 0 owns the columns i < nx/2, rank 1 the rest; each rank's ghosts are the other rank's

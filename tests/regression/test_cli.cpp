@@ -1,6 +1,6 @@
-// Regression tests of the grip command line (DESIGN sections 5 and 6), running the real
+// Regression tests of the grip command line and its output files, running the real
 // executable: exit codes 0 / 2 / 3, one line on stderr for a failed run, summary.json with the
-// status, the output files of a short block_compress run with every DESIGN history column and
+// status, the output files of a short block_compress run with every base history column and
 // field, no temporaries left, and no progress line when stderr is not a terminal.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -238,7 +238,7 @@ TEST(Cli, ShortRunWritesEveryOutput) {
   EXPECT_EQ(err_lines[0].rfind("grip: ", 0), 0u) << r.err;
   EXPECT_NE(err_lines[0].find("output in out"), std::string::npos) << r.err;
 
-  // history.csv: every DESIGN column, rows up to time.end
+  // history.csv: every base column, rows up to time.end
   ASSERT_TRUE(fs::exists(out / "history.csv"));
   const Csv h = read_csv(out / "history.csv");
   for (const char* c :

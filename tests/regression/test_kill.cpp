@@ -1,5 +1,5 @@
-// Requirement (issue 2 point 5, DESIGN 5): a run killed with SIGKILL at any moment leaves every
-// finished history row and every frame that fields.xdmf names readable.
+// Requirement: a run killed with SIGKILL at any moment leaves every finished history row and
+// every frame that fields.xdmf names readable.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>

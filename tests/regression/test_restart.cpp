@@ -1,6 +1,6 @@
-// Requirement (DESIGN 6): with output.checkpoint_interval a run writes checkpoints; a run
-// restarted from the last one continues to time.end and gives the same result as the run that
-// was never interrupted. Scene: the seed's sliding block (rigid plate, contact with friction
+// Requirement: with output.checkpoint_interval a run writes checkpoints; a run restarted from
+// the last one continues to time.end and gives the same result as the run that was never
+// interrupted. Scene: the PCAM paper's sliding block (rigid plate, contact with friction
 // and PCAM, damping), checkpoints every 2 ms over 6 ms; the restart must repeat the history of
 // the uninterrupted run bit for bit (the checkpoint holds the whole state at the top of a
 // step: positions, velocities, the plate, the contact's elastic slip and energies, the energy

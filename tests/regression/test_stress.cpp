@@ -1,4 +1,4 @@
-// Requirement (issue 5 point 4): the stiff and extreme scenes of inputs/stress/ either finish
+// Requirement: the stiff and extreme scenes of inputs/stress/ either finish
 // with finite outputs and an energy error under the scene's limit, or stop with a
 // NumericalFailure (exit 3) whose message is one line naming the cause; and each watchdog
 // (penetration, temperature, WLF clamps, energy) stops a run that passes its scene key.

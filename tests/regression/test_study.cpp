@@ -1,4 +1,4 @@
-// Requirement (issue 5 point 1): `grip study` sweeps a key of a scene, takes the error of a
+// Requirement: `grip study` sweeps a key of a scene, takes the error of a
 // history quantity against an analytic value, the finest run or its Richardson extrapolation,
 // and writes study.csv (label, swept keys, wall_time_s, steps, quantity, value, error, status);
 // bad study files are input errors naming the key. The scene: the 1-D wave of

@@ -1,4 +1,4 @@
-// Requirement (issue 3 point 2): the friction law of DESIGN 1.4 at exact points.
+// Requirement: the friction law (contact/friction_law.hpp) at exact points.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,8 +13,8 @@
 
 namespace {
 
-TEST(FrictionLaw, WlfShiftAtTheIssuePoints) {
-  // log10 aT = -C1 dT / (C2 + dT) with C1 = 8.86, C2 = 101.6; the issue quotes 4 decimals
+TEST(FrictionLaw, WlfShiftAtReferencePoints) {
+  // log10 aT = -C1 dT / (C2 + dT) with C1 = 8.86, C2 = 101.6; reference values to 4 decimals
   grip::FrictionLaw law;
   law.C1 = 8.86;
   law.C2 = 101.6;
@@ -26,7 +26,7 @@ TEST(FrictionLaw, WlfShiftAtTheIssuePoints) {
     grip::test::record("friction law, WLF shift (C1 8.86, C2 101.6, T_ref 300 K)",
                        "log10 aT at " + std::to_string(int(T)) + " K", law.log10_aT(T), 5e-5)
         .reference(ref)
-        .note("the issue's 4 decimals");
+        .note("reference values to 4 decimals");
   EXPECT_DOUBLE_EQ(law.log10_aT(300.0), 0.0);
 }
 

@@ -1,4 +1,4 @@
-// Requirement (issue 2 point 3): the box and tapered_block generators give the named node sets
+// Requirement: the box and tapered_block generators give the named node sets
 // and surfaces bottom top xmin xmax ymin ymax sides, outward face normals, optional z grading
 // towards the bottom, and valid (positive-volume) elements.
 #include <gtest/gtest.h>

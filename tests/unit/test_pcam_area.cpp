@@ -1,7 +1,7 @@
 // Requirement: the PCAM weight and area against hand values: w(phi) at alpha = 20 (with the
-// nodes out of contact beyond the share's transition, the seed's binary count), the projected
-// area of a tilted face, side faces of a pressed block counted by `nodal` and not by `pcam`,
-// and the continuity of the area in the gaps (the contact share of contact.pcam_gap).
+// nodes out of contact beyond the share's transition, the PCAM paper's binary count), the
+// projected area of a tilted face, side faces of a pressed block counted by `nodal` and not by
+// `pcam`, and the continuity of the area in the gaps (the contact share of contact.pcam_gap).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,7 +25,7 @@ grip::ContactPair make_pair(const Faces& s, bool pcam, double alpha = 20.0, doub
   grip::RigidSurface road;  // plane z = 0, normal +z
   grip::ContactParams p;
   p.pcam = pcam;
-  p.pcam_gap = pcam_gap;  // default here: 1e-4 of the unit face, the binary count of the seed
+  p.pcam_gap = pcam_gap;  // default here: 1e-4 of the unit face, the PCAM paper's binary count
   p.area_floor = floor;
   p.pcam_alpha = alpha;
   const int n = static_cast<int>(s.x0.size() / 3);
@@ -35,7 +35,7 @@ grip::ContactPair make_pair(const Faces& s, bool pcam, double alpha = 20.0, doub
 }
 
 TEST(Pcam, WeightAtAlpha20) {
-  // w = exp(20 (phi - 1)) for 1..4 of 4 nodes: 3.059e-7, 4.540e-5, 6.738e-3, 1 (issue values)
+  // w = exp(20 (phi - 1)) for 1..4 of 4 nodes: 3.059e-7, 4.540e-5, 6.738e-3, 1 (hand values)
   const double expect[4] = {3.059e-7, 4.540e-5, 6.738e-3, 1.0};
   for (int nc = 1; nc <= 4; ++nc) {
     // unit square face at z = +1e-3 with nc nodes pushed to z = -1e-6
@@ -52,7 +52,7 @@ TEST(Pcam, WeightAtAlpha20) {
                [](double*, int) {});
     // the face is (nearly) flat: |a . n| = 1 (up to the tilt of 1e-3), each node gets w/4
     const double w = std::exp(20.0 * (0.25 * nc - 1.0));
-    EXPECT_NEAR(w, expect[nc - 1], 5e-4 * expect[nc - 1]);  // the issue's 4 digits
+    EXPECT_NEAR(w, expect[nc - 1], 5e-4 * expect[nc - 1]);  // the hand values' 4 digits
     char w_text[32];
     std::snprintf(w_text, sizeof w_text, "%.4g", expect[nc - 1]);
     double dev = 0;
@@ -61,7 +61,7 @@ TEST(Pcam, WeightAtAlpha20) {
         "PCAM weight, alpha = 20",
         "node area / (w/4) - 1 with " + std::to_string(nc) + " of 4 nodes in contact", dev, 2e-6)
         .note(std::string("w = exp(20 (phi - 1)) = ") + w_text +
-              " (issue); the nodes are 1e-3 off the plane");
+              " (hand value); the nodes are 1e-3 off the plane");
     // (the nodes are 1e-3 off the plane: |a . n| = 1 - O(1e-6))
     for (int a = 0; a < nc; ++a) EXPECT_NEAR(pair.area_pcam()[a], w / 4, 2e-6 * w) << nc;
     // with the default floor A_min = 1e-6 A_nodal the area is max(w/4, 2.5e-7)

@@ -1,4 +1,4 @@
-// Requirement (thermal issue, points d and e): the thermal module's pieces at exact values —
+// Requirement: the thermal module's pieces at exact values —
 // heat partition, settings errors, the surface Laplacian's identities, the layer model and
 // convection against their exact ODE solutions, energy closure, and klu = band = spgmr.
 #include <gtest/gtest.h>
@@ -36,7 +36,7 @@ SurfaceTopology patch(int nx, int ny, double h) {
 }
 
 // e = sqrt(k rho c) for rubber: sqrt(0.25 * 1100 * 1900) = sqrt(522500) = 722.8416...
-// (the issue text quotes 719.0 and 0.229; the exact values are 722.842 and 0.22992).
+// (722.842 to 6 digits; beta against granite, e = 2421, is 0.22992).
 TEST(HeatPartition, EffusivityOfRubberAgainstGranite) {
   EXPECT_NEAR(grip::thermal::effusivity(0.25, 1100, 1900), 722.841614740048, 1e-9);
   const double beta = grip::thermal::partition_beta("effusivity", 0.5, 0.25, 1100, 1900, 2421);
@@ -48,7 +48,7 @@ TEST(HeatPartition, EffusivityOfRubberAgainstGranite) {
       .unit("W s^0.5/(m^2 K)");
   grip::test::record("heat partition, rubber on granite", "beta = e / (e + e_road)", beta, 5e-7)
       .reference(0.229923)
-      .note("6 digits of the exact value (the issue text quotes 0.229)");
+      .note("6 digits of the exact value");
   EXPECT_DOUBLE_EQ(grip::thermal::partition_beta("fixed", 0.3, 0.25, 1100, 1900, 2421), 0.3);
   // equal effusivities share the heat equally
   EXPECT_NEAR(grip::thermal::partition_beta("effusivity", 0, 1, 1, 1, 1), 0.5, 1e-15);

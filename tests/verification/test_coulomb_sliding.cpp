@@ -1,4 +1,4 @@
-// Requirements (issue 3 points 4, 5, 6): a held block dragged by a moving road under Coulomb
+// Requirements: a held block dragged by a moving road under Coulomb
 // friction (k = 0) gives mu_eff = mu0 with either area method; at uniform pressure the friction
 // law's pressure dependence mu2/mu1 = (p2/p1)^-k is reproduced; the energy balance closes with
 // the road's work and the frictional dissipation; the frictional energy density field
@@ -83,7 +83,7 @@ TEST_P(Coulomb, MuEffEqualsMu0AndEnergyCloses) {
       .note("road work = friction + elastic stick energy");
   grip::test::record(cs, "max energy error", r.max_energy_error, 0.01);
   // the road's work goes into friction (and the penalty / elastic-stick energy): 1% of the
-  // largest energy (issue 3 point 5; measured 3e-4)
+  // largest energy (the required bound; measured 3e-4)
   EXPECT_LT(r.final_value("energy_error"), 0.01);
   EXPECT_LT(r.max_energy_error, 0.01);
   EXPECT_GT(r.final_value("frictional_dissipation"), 0.5 * r.final_value("external_work"));

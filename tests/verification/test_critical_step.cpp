@@ -1,4 +1,4 @@
-// Stability report (issue 5 point 6): the measured critical time step of the assembled mesh
+// Stability report: the measured critical time step of the assembled mesh
 // against grip's estimate, for several meshes, materials and formulations.
 //
 // Critical step. Central differences are stable for omega_max dt <= 2, omega_max^2 the largest

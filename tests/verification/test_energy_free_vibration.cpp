@@ -19,7 +19,7 @@
 // The default 0.9 is NOT stable for this mesh: the top corners are free, and for this nearly
 // incompressible material (K/G = 50) the assembled mesh's critical step is 0.856 times the
 // element estimate L/c_d (power iteration on M^-1 K; the run inverts an element for
-// dt_safety >= 0.86 even under a 1 Pa load). Reported as a library issue; 0.5 keeps clear of it
+// dt_safety >= 0.86 even under a 1 Pa load). An open item (docs/theory.md); 0.5 keeps clear of it
 // and gives the 0.5 % requirement a margin of 2.5.
 //
 // The period is measured from the history itself: with a constant pressure after the ramp, the

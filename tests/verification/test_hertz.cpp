@@ -1,4 +1,4 @@
-// Requirement (issue 3 point 6): a Hertz case. A rigid cylinder (R = 50 mm, the `cylinder`
+// Requirement: a Hertz case. A rigid cylinder (R = 50 mm, the `cylinder`
 // master) pressed into a linear-elastic block in plane strain (E = 1 MPa, nu = 0.3): half
 // model with a symmetry plane at the contact centre, cells graded towards the contact (first
 // cell 0.15 mm for a half-width of 4 mm), the block 10 half-widths wide and deep. Hertz (plane
@@ -70,13 +70,13 @@ TEST(Hertz, RigidCylinderOnPlaneStrainBlock) {
   const double a = std::sqrt(4 * P * R / (M_PI * Es)), p0 = 2 * P / (M_PI * a);
   std::printf("  Hertz a %.4g mm, p0 %.5g Pa; grip a %.4g mm (%+.2f %%), p(0) %.5g Pa (%+.2f %%)\n",
               a * 1e3, p0, a_fit * 1e3, 100 * (a_fit / a - 1), p_centre, 100 * (p_centre / p0 - 1));
-  EXPECT_NEAR(a_fit, a, 0.03 * a);       // issue: half-width within 3 %
-  EXPECT_NEAR(p_centre, p0, 0.05 * p0);  // issue: peak pressure within 5 %
+  EXPECT_NEAR(a_fit, a, 0.03 * a);       // required: half-width within 3 %
+  EXPECT_NEAR(p_centre, p0, 0.05 * p0);  // required: peak pressure within 5 %
   const char* hz = "Hertz, rigid cylinder R = 50 mm on a plane-strain block";
   grip::test::record(hz, "half-width a / a_Hertz - 1", a_fit / a - 1, 0.03)
-      .note("fit of p^2 = p0^2 (1 - x^2/a^2); 3 % (the issue)");
+      .note("fit of p^2 = p0^2 (1 - x^2/a^2); 3 % required");
   grip::test::record(hz, "peak pressure p(0) / p0 - 1", p_centre / p0 - 1, 0.05)
-      .note("5 % (the issue); finite block under a rigid plate");
+      .note("5 % required; finite block under a rigid plate");
 }
 
 }  // namespace

@@ -17,7 +17,7 @@
 // Time step: dt_safety = 0.8. With the default 0.9 (and the default bulk viscosity) this run
 // fails the energy watchdog at step ~100 (measured: stable up to 0.87, unstable from 0.88): the
 // element estimate L/c_d is not conservative at the free edges/corners of a nearly
-// incompressible mesh (reported as a library issue; see test_stable_step.cpp).
+// incompressible mesh (an open item of docs/theory.md; see test_stable_step.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,11 +67,11 @@ TEST(HourglassBending, HourglassEnergyIsSmallShareOfBendingEnergy) {
   EXPECT_NEAR(ie, se + hg, 1e-12 * ie);
   EXPECT_LT(ke, 1e-6 * ie);  // settled: the comparison is made in the static bent state
   EXPECT_GT(hg, 0.0);        // bending does engage the hourglass modes
-  // 5 %: the brief's bound (measured 2.9 %)
+  // 5 %: the required bound (measured 2.9 %)
   EXPECT_LT(hg / ie, 0.05);
   const char* hb = "hourglass energy in bending, 20 x 2 x 2 reduced beam";
   grip::test::record(hb, "hourglass / internal energy", hg / ie, 0.05)
-      .note("the brief's bound");
+      .note("the required bound");
   grip::test::record(hb, "|tip force| / Euler-Bernoulli", std::abs(R) / F_eb, NAN)
       .info()
       .note("2 elements through the thickness");

@@ -156,7 +156,7 @@ TEST(StableStep, StableBelowAndUnstableAboveTheCriticalStep) {
         "  0.95 h/c_d: %d steps, max energy_error %.3g, max KE %.3g J, max KE+IE %.4g "
         "J, work %.4g J\n",
         res.steps, res.max_energy_error, kmax, emax, W);
-    // 1e-2 (the brief's bound; measured 2.5e-4): the O((omega dt)^2) error of the energy
+    // 1e-2 (the required bound; measured 2.5e-4): the O((omega dt)^2) error of the energy
     // measure in the high modes, bounded for a stable step
     EXPECT_LT(res.max_energy_error, 1e-2);
     grip::test::record("stable step, uniform 6^3 cube mesh", "max energy error at 0.95 h/c_d",

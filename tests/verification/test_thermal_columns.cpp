@@ -1,4 +1,4 @@
-// Requirement (thermal issue, points a-c): the `columns` model against analytic heat
+// Requirement: the `columns` model against analytic heat
 // conduction — semi-infinite body under constant and switched-off flux, the insulated slab
 // (series solution) with the measured spatial order, 2-D lateral spreading of a Gaussian with
 // its measured order, and a stiff column (first cell 1e-9 m) integrated by BDF in few steps.
@@ -18,7 +18,7 @@ using grip::thermal::SurfaceHeat;
 using grip::thermal::SurfaceTopology;
 using grip::thermal::ThermalSettings;
 
-// rubber (DESIGN 4 defaults): kappa = k / (rho c) = 1.196e-7 m^2/s
+// rubber (the scene.thermal defaults): kappa = k / (rho c) = 1.196e-7 m^2/s
 constexpr double k = 0.25, rho = 1100, c = 1900, kappa = k / (rho * c);
 
 // nx x ny nodes on a flat patch of spacing h starting at (x0, x0), quads counter-clockwise.
@@ -128,8 +128,8 @@ double slab_series(double Fo) {  // T_s k/(q L) of an insulated slab [Carslaw & 
 }
 
 TEST(ThermalColumns, InsulatedSlabAndSpatialOrder) {
-  // The series, summed to 200 terms (remainder < exp(-200^2 pi^2 Fo) = 0), against the issue's
-  // 6-digit values: rounding, 5e-7.
+  // The series, summed to 200 terms (remainder < exp(-200^2 pi^2 Fo) = 0), against reference
+  // values to 6 digits: rounding, 5e-7.
   EXPECT_NEAR(slab_series(0.1), 0.356826, 5e-7);
   EXPECT_NEAR(slab_series(0.5), 0.831876, 5e-7);
   EXPECT_NEAR(slab_series(1.0), 1.333323, 5e-7);

@@ -1,4 +1,4 @@
-// Requirements (issue 4 points 4, 5, 6c-e): frictional heating of a sliding block through the
+// Requirements: frictional heating of a sliding block through the
 // staggered coupling to CVODE. A thin block (20 x 20 x 1 mm, linear elastic, nu = 0) under a
 // rigid plate slides on the road at 0.5 m/s at uniform pressure p = 0.3 MPa, so that every
 // bottom node gets the same flux and the surface temperature is that of a semi-infinite body
@@ -67,7 +67,7 @@ double smooth_step(double t, double a, double b) {
   return x * x * x * (10 - 15 * x + 6 * x * x);
 }
 
-// WLF-Savkoor factor of DESIGN 1.4 with the parameters of the scene below
+// WLF-Savkoor factor of contact/friction_law.hpp with the parameters of the scene below
 struct Savkoor {
   double f_min = 0.3, h = 1.0, v_m = 5.0, C1 = 8.86, C2 = 101.6, T_ref = kT0;
   double operator()(double v, double T) const {
@@ -187,13 +187,13 @@ TEST(ThermalCoupling, TemperatureDependentFrictionMatchesVolterraAndConvergesInT
                        dc == 1e-4 ? 2e-2 : NAN)
         .check(dc == 1e-4 ? "le" : "info")
         .level("coupling interval", dc)
-        .note("2 % (the issue) at the default interval 1e-4 s");
+        .note("2 % required at the default interval 1e-4 s");
     std::printf(
         "coupling interval %.1e s: worst relative error of T - T0 over t > 5 ms %.3e, "
         "T(20 ms) - T0 = %.5f K (reference %.5f K)\n",
         dc, worst, final_T.back() - kT0, rise);
   }
-  // (d) within 2% at the scene's default interval 1e-4 s (the issue's bound). Budget: the
+  // (d) within 2% at the scene's default interval 1e-4 s (the required bound). Budget: the
   // one-interval lag of T in mu (below 1e-3, see (e)), the ~0.02 ms the block sticks before
   // it slides (the reference slides at once: 0.5 x 0.02/19 = 5e-4 of the rise), the column's
   // discretisation (6e-4 in the constant-mu test).

@@ -1,4 +1,4 @@
-// Requirement (issue 2 point 4): follower pressure loads, displacement constraints and rigid
+// Requirement: follower pressure loads, displacement constraints and rigid
 // plates give the static solution. A linear-elastic block on rollers (bottom z = 0, one edge
 // line fixed in x and y) under a top pressure p is in uniaxial stress: eps_zz = -p/E,
 // eps_xx = eps_yy = nu p/E, reaction at the base = p A. Damped to a static state.

@@ -82,7 +82,7 @@ TEST(Wave1D, DrivenEndForceAndReflectionTime) {
   const char* wave = "1-D wave in a bar, 100 cells, c = 100 m/s";
   grip::test::record(wave, "plateau reaction / (rho c A v0) - 1", Rmean / R0 - 1, 0.02)
       .note("Gibbs ripple of the front damped by bulk viscosity; mean is Rankine-Hugoniot");
-  // input power R v0 (the quantity the brief asks for): same relative error as R
+  // input power R v0 (a required quantity): same relative error as R
   EXPECT_NEAR(Rmean * kV0, R0 * kV0, 0.02 * R0 * kV0);
 
   // external work at t = 1.8 T against rho c A v0^2 t (2 %, same reasoning: the integral of
