@@ -20,7 +20,7 @@ std::array<double, 3> vec3(const Json& j) {
 }  // namespace
 
 ContactSetup build_contact(const Json& scene, const Mesh& mesh, const LocalMesh& lm,
-                           const ElementBlock& block, const double* mass, NodeExchange& ex,
+                           const ElementParts& parts, const double* mass, NodeExchange& ex,
                            const std::string& scene_dir) {
   ContactSetup out;
   const Json& c = scene.at("contact");
@@ -88,7 +88,6 @@ ContactSetup build_contact(const Json& scene, const Mesh& mesh, const LocalMesh&
     }
   }
   // element stiffness estimate of a face: M A_f^2 / V_e (LS-DYNA's segment stiffness form)
-  const double M = block.wave_modulus();
   std::vector<double> kf(faces.size());
   for (size_t f = 0; f < faces.size(); ++f) {
     const double* X = lm.x0.data();
@@ -100,7 +99,7 @@ ContactSetup build_contact(const Json& scene, const Mesh& mesh, const LocalMesh&
     const double a[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
                          d1[0] * d2[1] - d1[1] * d2[0]};
     const double A2 = 0.25 * (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    kf[f] = M * A2 / block.volumes()[elems[f]];
+    kf[f] = parts.wave_modulus(elems[f]) * A2 / parts.volume(elems[f]);
   }
   ContactParams prm;
   prm.penalty_scale = c.at("penalty_scale");

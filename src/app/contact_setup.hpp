@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "app/parts.hpp"
 #include "contact/contact_pair.hpp"
 #include "input/json_tree.hpp"
 #include "mesh/mesh.hpp"
 #include "parallel/exchange.hpp"
 #include "parallel/partition.hpp"
-#include "physics/element_block.hpp"
 
 namespace grip {
 
@@ -24,7 +24,7 @@ struct ContactSetup {
 
 /// mass: the assembled lumped nodal mass over local nodes; scene_dir: for a friction table.
 ContactSetup build_contact(const Json& scene, const Mesh& mesh, const LocalMesh& lm,
-                           const ElementBlock& block, const double* mass, NodeExchange& ex,
+                           const ElementParts& parts, const double* mass, NodeExchange& ex,
                            const std::string& scene_dir);
 
 }  // namespace grip

@@ -7,7 +7,7 @@
 namespace grip {
 
 void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
-  const ElementBlock& block = src.block;
+  const ElementParts& block = src.block;
   const LocalMesh& lm = src.lm;
   NodeExchange& ex = src.ex;
   ContactPair* contact = src.contact;
@@ -31,6 +31,10 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
   const double* V = ex.gather_nodes(src.nf.v.data(), 3, bv);
   const double* S = ex.gather_elements(stress.data(), 9, bs);
   const double* W = ex.gather_elements(sed.data(), 1, bw);
+  // the part of each element (its index in scene.parts; 0 for the single-part form)
+  std::vector<double> part(ne), bp;
+  for (int e = 0; e < ne; ++e) part[e] = block.part_of_element()[e];
+  const double* P = ex.gather_elements(part.data(), 1, bp);
   // contact fields on local nodes: status, p, A, p_nodal, A_nodal, mu, slip rate, energy
   // density, energy, road-facing area (gathered only when the scene has contact; otherwise
   // every frame gets one zero field)
@@ -89,6 +93,7 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
     std::vector<FieldsWriter::Field> ef = {{"stress", 9, S}};
     for (int k = 0; k < 6; ++k) ef.push_back({kPart[k].first, 1, parts[k].data()});
     ef.push_back({"strain_energy_density", 1, W});
+    ef.push_back({"part", 1, P});
     writer->write_frame(t, nf, ef);
   }
 }

@@ -1,19 +1,19 @@
 #pragma once
 // One frame of fields.h5 / fields.xdmf: the nodal and element fields of the output contract,
 // gathered to rank 0 in global order and written there (docs/theory.md section 7).
+#include "app/parts.hpp"
 #include "app/step_objects.hpp"
 #include "contact/contact_pair.hpp"
 #include "output/fields_writer.hpp"
 #include "parallel/exchange.hpp"
 #include "parallel/partition.hpp"
-#include "physics/element_block.hpp"
 
 namespace grip {
 
 /// What a frame is made of. contact: null without a contact block; T_node: the surface
 /// temperatures of the local nodes with the thermal model, else null (T0 on the slave nodes).
 struct FrameSources {
-  const ElementBlock& block;
+  const ElementParts& block;
   const NodalFields& nf;
   const LocalMesh& lm;
   NodeExchange& ex;

@@ -27,6 +27,7 @@
 #include "app/energy_ledger.hpp"
 #include "app/frame_output.hpp"
 #include "app/loads.hpp"
+#include "app/parts.hpp"
 #include "app/step_objects.hpp"
 #include "app/thermal_coupling.hpp"
 #include "common/error.hpp"
@@ -55,7 +56,32 @@ int RunResult::column(const std::string& name) const {
 }
 
 Json resolve_scene(const Json& scene) {
-  return validate(scene, scene_schema(), "scene");
+  // the two forms of the bulk: one part of all elements, or named materials and parts
+  auto given = [&](const char* key) {
+    return scene.is_object() && scene.contains(key) && !scene.at(key).empty();
+  };
+  const char* multi = given("parts") ? "parts" : given("materials") ? "materials" : nullptr;
+  const char* single = given("material") ? "material" : given("element") ? "element" : nullptr;
+  if (multi && single)
+    throw InputError(fmt::format(
+        "scene.{}: cannot be combined with scene.{} (scene.material + scene.element make one "
+        "part of all elements; with scene.parts give the materials under scene.materials and "
+        "the element keys in each part)",
+        multi, single));
+  if (given("materials") && !given("parts"))
+    throw InputError("scene.materials: needs scene.parts (the element sets that use them)");
+  if (given("parts") && !given("materials"))
+    throw InputError("scene.parts: needs scene.materials (the materials the parts name)");
+  Json r = validate(scene, scene_schema(), "scene");
+  // the resolved scene keeps the form it was given in (and resolves to itself)
+  if (multi) {
+    r.erase("material");
+    r.erase("element");
+  } else {
+    r.erase("materials");
+    r.erase("parts");
+  }
+  return r;
 }
 
 namespace {
@@ -85,20 +111,6 @@ Mesh build_mesh(const Json& m, const std::string& scene_dir) {
   if (!std::filesystem::is_regular_file(f))
     throw InputError(fmt::format("scene.mesh.file: cannot open mesh file '{}'", f.string()));
   return read_gmsh(f.string());
-}
-
-Material build_material(const Json& m) {
-  const std::string model = m.at("model");
-  if (model == "linear_elastic") {
-    for (const char* k : {"E", "nu"})
-      if (!m.contains(k))
-        throw InputError(fmt::format("scene.material.{}: required for model linear_elastic", k));
-    return LinearElastic{m["E"].get<double>(), m["nu"].get<double>()};
-  }
-  if (model == "neo_hookean")
-    return NeoHookean{m["C10"].get<double>(), m["bulk_modulus"].get<double>()};
-  return MooneyRivlin{m["C10"].get<double>(), m["C01"].get<double>(),
-                      m["bulk_modulus"].get<double>()};
 }
 
 // The energy error is relative to the energies themselves, which start at zero: over the first
@@ -172,7 +184,7 @@ class Simulation {
   Mesh mesh_;
   LocalMesh lm_;
   std::unique_ptr<NodeExchange> ex_;
-  std::unique_ptr<ElementBlock> block_;
+  std::unique_ptr<ElementParts> block_;
   NodalFields nf_;
   std::vector<std::unique_ptr<Constraint>> constraints_;
   std::vector<std::unique_ptr<Load>> loads_;
@@ -205,21 +217,8 @@ void Simulation::assemble() {
   const auto [rank, size] = NodeExchange::rank_and_size(opt_.serial);
   lm_ = distribute(mesh_, rank, size);
   ex_ = std::make_unique<NodeExchange>(lm_, opt_.serial);
-  const Json& mat = scene_.at("material");
-  const Json& el = scene_.at("element");
-  ElementParams p;
-  const std::string form = el.at("formulation");
-  p.formulation = form == "reduced" ? Formulation::Reduced
-                  : form == "full"  ? Formulation::Full
-                                    : Formulation::Fbar;
-  p.density = mat.at("density");
-  p.hourglass_stiffness = el.at("hourglass_stiffness");
-  p.bv_linear = el.at("bulk_viscosity_linear");
-  p.bv_quadratic = el.at("bulk_viscosity_quadratic");
-  // the block keeps the connectivity; the local mesh does not need a copy
-  block_ =
-      std::make_unique<ElementBlock>(std::move(lm_.hex), lm_.x0.data(), build_material(mat), p);
-  lm_.hex.clear();
+  // one element block per part (the mesh's connectivity moves into them)
+  block_ = std::make_unique<ElementParts>(scene_, mesh_, lm_);
 
   const int n = lm_.num_local();
   nf_.num_local = n;
@@ -461,6 +460,11 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
     Q_body = thermal_->totals().heat_into_body;
     Q_road = thermal_->totals().heat_to_road;
   }
+  std::vector<double> part_energy;
+  if (block_->named()) {
+    part_energy = block_->part_energy();
+    ex_->sum(part_energy.data(), static_cast<int>(part_energy.size()));
+  }
   std::vector<double> row = {ls_.t,
                              KE,
                              IE,
@@ -484,6 +488,7 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
                              e[1],
                              st.dt_next,
                              double(ls_.step)};
+  row.insert(row.end(), part_energy.begin(), part_energy.end());
   for (const auto& c : constraints_) c->values(*ex_, row);
   if (thermal_) row.push_back(thermal_->totals().losses);
   res_.history.push_back(row);
@@ -525,6 +530,8 @@ void Simulation::advance_positions(double dt) {
 
 void Simulation::history_columns() {
   res_.columns = history_base_columns();
+  if (block_->named())
+    for (const auto& p : block_->parts()) res_.columns.push_back("internal_energy_" + p.name);
   for (const auto& c : constraints_) c->columns(res_.columns);
   if (thermal_) res_.columns.push_back("heat_losses");
 }

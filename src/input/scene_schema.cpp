@@ -88,6 +88,17 @@ SchemaNode element_schema() {
   return e;
 }
 
+SchemaNode part_schema() {
+  SchemaNode p = map_node(
+      "A part: an element set of the mesh with its material and element formulation. Nodes "
+      "shared by parts get mass and force from each.");
+  p.add("elements",
+        string_node("Element set (generators: `all`; Gmsh: the physical volumes by name).").must());
+  p.add("material", string_node("Material: a name of scene.materials.").must());
+  for (const auto& [key, child] : element_schema().children) p.add(key, child);
+  return p;
+}
+
 SchemaNode constraint_schema() {
   SchemaNode c = map_node(
       "A prescribed motion of a node set. `displacement`/`velocity`: one component (or `all`) "
@@ -280,6 +291,14 @@ SchemaNode build() {
   s.add("mesh", mesh_schema());
   s.add("material", material_schema());
   s.add("element", element_schema());
+  s.add("materials",
+        collection_node("Named materials for scene.parts (each as scene.material). Not with "
+                        "scene.material / scene.element, which make one part of all elements.",
+                        material_schema()));
+  s.add("parts", collection_node("Parts, by name: element set, material and formulation. "
+                                 "Without it the scene is one part of all elements "
+                                 "(scene.material + scene.element).",
+                                 part_schema()));
   SchemaNode d = map_node("Damping.");
   d.add("mass_proportional",
         real_node("Rayleigh alpha: force -alpha m v on every node (Abaqus *DAMPING ALPHA).", 0.0)

@@ -208,8 +208,9 @@ class NodeTagMap {
   std::vector<std::pair<std::int64_t, int>> pairs_;
 };
 
-/// What the elements of one physical group (dimension 0..2) contribute.
+/// What the elements of one physical group contribute.
 struct Group {
+  std::vector<int> elements;              // dimension 3: 0-based hexahedra
   std::vector<int> nodes;                 // 0-based, with repeats until the end
   std::vector<std::array<int, 4>> quads;  // dimension 2 only, 0-based, Gmsh orientation
   std::vector<std::int64_t> quad_tags;    // Gmsh element tag of each quad, for messages
@@ -334,9 +335,9 @@ void read_elements(Cursor& c, const std::string& path, const NodeTagMap& tags,
       throw InputError(path + ": element type " + std::to_string(type) +
                        " is not supported (hex8 only)");
     }
-    // Physical groups this block contributes to; volumes' groups are ignored (one body).
+    // Physical groups this block contributes to (volumes: element sets).
     block_groups.clear();
-    if (dim < 3) {
+    {
       auto it = physicals[dim].find(std::abs(entity));
       if (it != physicals[dim].end()) {
         for (int p : it->second) block_groups.push_back(&groups[{dim, p}]);
@@ -360,6 +361,7 @@ void read_elements(Cursor& c, const std::string& path, const NodeTagMap& tags,
       if (type == kHex) mesh.hex.push_back(conn);
       for (Group* g : block_groups) {
         g->nodes.insert(g->nodes.end(), conn.begin(), conn.begin() + nn);
+        if (type == kHex && dim == 3) g->elements.push_back(mesh.num_elements() - 1);
         if (is_surface_quad) {
           g->quads.push_back({conn[0], conn[1], conn[2], conn[3]});
           g->quad_tags.push_back(etag);
@@ -447,7 +449,7 @@ void build_surfaces(const std::string& path, const std::map<std::pair<int, int>,
 
 void build_node_sets(std::map<std::pair<int, int>, Group>& groups,
                      const std::map<std::pair<int, int>, std::string>& names, Mesh& mesh) {
-  static const char* const kPrefix[3] = {"point_", "curve_", "surface_"};
+  static const char* const kPrefix[4] = {"point_", "curve_", "surface_", "volume_"};
   for (auto& [key, group] : groups) {
     auto nit = names.find(key);
     const std::string name =
@@ -505,6 +507,17 @@ Mesh read_gmsh(const std::string& path) {
 
   build_surfaces(path, groups, names, mesh);
   build_node_sets(groups, names, mesh);
+  // physical volumes: element sets of their hexahedra, named like the group (or by its tag)
+  for (auto& [key, g] : groups) {
+    if (key.first != 3 || g.elements.empty()) continue;
+    const auto it = names.find(key);
+    const std::string name =
+        it != names.end() ? it->second : "volume_" + std::to_string(key.second);
+    std::vector<int>& set = mesh.element_sets[name];
+    set.insert(set.end(), g.elements.begin(), g.elements.end());
+    std::sort(set.begin(), set.end());
+    set.erase(std::unique(set.begin(), set.end()), set.end());
+  }
   add_surface_node_sets(mesh);
   check_mesh(mesh, path);
   return mesh;

@@ -1,5 +1,5 @@
 // src/mesh — the mesh that every part of grip reads: reference coordinates, hex8 connectivity,
-// named node sets and named quad surfaces. Built by a generator (box, tapered_block) or read
+// named node sets, named quad surfaces and named element sets (the parts of a scene). Built by a generator (box, tapered_block) or read
 // from a Gmsh .msh 4.1 file; it is replicated on every rank and then partitioned (src/parallel).
 #pragma once
 
@@ -26,6 +26,8 @@ struct Mesh {
   std::vector<std::array<int, 8>> hex;                ///< element -> 8 global node ids
   std::map<std::string, std::vector<int>> node_sets;  ///< sorted, unique global node ids
   std::map<std::string, QuadSurface> surfaces;
+  /// sorted, unique global element ids; every mesh has `all`
+  std::map<std::string, std::vector<int>> element_sets;
 
   int num_nodes() const { return static_cast<int>(x0.size() / 3); }
   int num_elements() const { return static_cast<int>(hex.size()); }
@@ -36,7 +38,7 @@ struct Mesh {
 extern const int kHexFaces[6][4];
 
 /// Node sets and surfaces derived from a surface list: the node set of every surface is added
-/// under the same name if not already present.
+/// under the same name if not already present; the element set `all` is added.
 void add_surface_node_sets(Mesh& mesh);
 
 /// Checks that every element has positive volume at its 8 corners; throws InputError naming
@@ -64,7 +66,7 @@ Mesh make_tapered_block(const std::array<double, 3>& size, const std::array<doub
 
 /// Reads a Gmsh .msh 4.1 ASCII file with hexahedra (type 5) as elements; physical groups of
 /// dimension 2 (quads, type 3) become surfaces and node sets, of dimension 0/1/2 node sets,
-/// of dimension 3 are ignored (one block). Throws InputError naming path and line on bad input.
+/// of dimension 3 element sets (and node sets of their nodes). Throws InputError naming path and line on bad input.
 Mesh read_gmsh(const std::string& path);
 
 }  // namespace grip

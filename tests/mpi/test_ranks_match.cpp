@@ -64,6 +64,15 @@ grip::Json loaded_scene(const std::string& kind) {
 }
 
 grip::Json block_scene(const std::string& formulation) {
+  if (formulation == "two_parts") {
+    // two parts (F-bar tread, 1-point backing) pressed and sliding: inputs/examples
+    grip::Json s = grip::read_scene_file(std::string(GRIP_SOURCE_DIR) +
+                                         "/inputs/examples/two_part_block.yaml");
+    s["mesh"]["file"] = std::string(GRIP_SOURCE_DIR) + "/inputs/examples/two_part_block.msh";
+    s["time"]["end"] = 0.004;
+    s["output"]["history_interval"] = 5e-5;
+    return s;
+  }
   if (formulation == "contact_pcam") return sliding_scene("pcam");
   if (formulation == "contact_nodal") return sliding_scene("nodal");
   if (formulation.find("_top") != std::string::npos) return loaded_scene(formulation);
@@ -108,15 +117,26 @@ void compare(const grip::RunResult& one, const grip::RunResult& two, double& wor
     for (size_t k = 0; k < one.columns.size(); ++k)
       if (group(one.columns[k]) == group(one.columns[c]))
         for (const auto& row : one.history) scale = std::max(scale, std::abs(row[k]));
-    // energy_error is already relative to the energies (|E - E0| / max(KE, IE, WK)): the
-    // cancellation in E - E0 makes its own relative digits meaningless; compare it absolutely
-    if (one.columns[c] == "energy_error") scale = 1.0;
+    // energy_error = |E - E0| / max(KE, IE, |WK|) of its row: compared as the energy it
+    // stands for, |E - E0| in J, against the run's largest energy (as every other energy
+    // column is against its own largest value). Early in a ramp the row's energies are 1e-9 J
+    // and the ratio's own digits are round-off of the sums over ranks.
+    const bool energy_error = one.columns[c] == "energy_error";
+    const int cKE = one.column("kinetic_energy"), cIE = one.column("internal_energy"),
+              cW = one.column("external_work");
+    auto denom = [&](const std::vector<double>& row) {
+      return std::max({row[cKE], row[cIE], std::abs(row[cW])});
+    };
+    if (energy_error) {
+      scale = 0;
+      for (const auto& row : one.history) scale = std::max(scale, denom(row));
+    }
     for (size_t r = 0; r < one.history.size(); ++r) {
-      if (scale > 0)
-        worst = std::max(worst, std::abs(one.history[r][c] - two.history[r][c]) / scale);
-      EXPECT_LE(std::abs(one.history[r][c] - two.history[r][c]), 1e-10 * scale + 1e-300)
-          << one.columns[c] << " row " << r << ": " << one.history[r][c] << " vs "
-          << two.history[r][c];
+      const double diff = std::abs(one.history[r][c] - two.history[r][c]) *
+                          (energy_error ? denom(one.history[r]) : 1.0);
+      if (scale > 0) worst = std::max(worst, diff / scale);
+      EXPECT_LE(diff, 1e-10 * scale + 1e-300) << one.columns[c] << " row " << r << ": "
+                                              << one.history[r][c] << " vs " << two.history[r][c];
     }
   }
 }
@@ -164,6 +184,7 @@ TEST_P(RanksMatch, HistoryEqualsOneRank) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RanksMatch,
                          ::testing::Values("reduced", "fbar", "contact_pcam", "contact_nodal",
-                                           "pressure_top", "velocity_top", "displacement_top"));
+                                           "pressure_top", "velocity_top", "displacement_top",
+                                           "two_parts"));
 
 }  // namespace

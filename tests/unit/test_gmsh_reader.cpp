@@ -239,7 +239,11 @@ TEST(GmshReader, ExtrudedBox) {
   const std::vector<int>& origin = m.node_sets.at("origin");
   ASSERT_EQ(origin.size(), 1u);
   EXPECT_EQ(node(m, origin[0]), (Vec3{0.0, 0.0, 0.0}));
-  EXPECT_EQ(m.node_sets.count("body"), 0u);
+  // the physical volume: an element set of all 12 hexahedra and the node set of their nodes
+  ASSERT_EQ(m.element_sets.count("body"), 1u);
+  EXPECT_EQ(m.element_sets.at("body").size(), 12u);
+  EXPECT_EQ(m.element_sets.at("all").size(), 12u);
+  EXPECT_EQ(m.node_sets.at("body").size(), 36u);
 }
 
 TEST(GmshReader, OpenCascadeTransfiniteBox) {

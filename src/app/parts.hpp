@@ -1,0 +1,65 @@
+#pragma once
+// The parts of a scene: each an element set of the mesh with its own material and element
+// formulation, computed by one ElementBlock (scene.materials + scene.parts; the single-part
+// form scene.material + scene.element is one part of all elements). Nodes shared by parts get
+// mass and force from each. Local element ids are those of the rank's LocalMesh.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "input/json_tree.hpp"
+#include "mesh/mesh.hpp"
+#include "parallel/partition.hpp"
+#include "physics/element_block.hpp"
+
+namespace grip {
+
+class ElementParts {
+ public:
+  struct Part {
+    std::string name;
+    std::unique_ptr<ElementBlock> block;
+    std::vector<int> elements;  ///< local element of each of the block's elements
+  };
+
+  /// Builds the parts of a resolved scene; InputError for an unknown element set or material,
+  /// an element in no part or in two. lm.hex is moved into the blocks (and cleared).
+  ElementParts(const Json& scene, const Mesh& mesh, LocalMesh& lm);
+
+  /// true when the scene names its parts (scene.parts), false for the single-part form
+  bool named() const { return named_; }
+  const std::vector<Part>& parts() const { return parts_; }
+  int num_elements() const { return num_elements_; }
+  /// part index of each local element
+  const std::vector<int>& part_of_element() const { return part_of_; }
+
+  /// Every block's f_int added into f; the combined result, with the element indices
+  /// (dt_element, inverted) as local elements of the rank. With energies, part_energy() holds
+  /// each part's strain + hourglass energy (this rank's share).
+  ElementStepResult internal_forces(const double* u, const double* v, double* f, bool energies);
+  const std::vector<double>& part_energy() const { return part_energy_; }
+
+  void add_lumped_mass(double* mass) const;
+  void release_setup_data();
+  /// per local element: stress (xx yy zz xy yz xz) and strain energy density
+  void element_fields(const double* u, double* stress6, double* energy_density) const;
+  /// per local element, at the reference state
+  std::vector<double> reference_stable_steps() const;
+  /// factor per local element; returns the added mass
+  double scale_density(const std::vector<double>& factor);
+  /// K + 4/3 G of the element's material at the reference state, and its reference volume
+  double wave_modulus(int element) const { return parts_[part_of_[element]].block->wave_modulus(); }
+  double volume(int element) const { return volume_[element]; }
+
+ private:
+  bool named_ = false;
+  int num_elements_ = 0;
+  std::vector<Part> parts_;
+  std::vector<int> part_of_, index_in_part_;
+  std::vector<double> volume_, part_energy_;
+};
+
+/// The material model of a scene entry (path: its key path, for messages).
+Material build_material(const Json& m, const std::string& path);
+
+}  // namespace grip
