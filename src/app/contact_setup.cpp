@@ -19,20 +19,19 @@ std::array<double, 3> vec3(const Json& j) {
 
 }  // namespace
 
-ContactSetup build_contact(const Json& scene, const Mesh& mesh, const LocalMesh& lm,
-                           const ElementParts& parts, const double* mass, NodeExchange& ex,
-                           const std::string& scene_dir) {
+ContactSetup build_contact(const Json& scene, const Json& c, const std::string& cpath,
+                           const Mesh& mesh, const LocalMesh& lm, const ElementParts& parts,
+                           const double* mass, NodeExchange& ex, const std::string& scene_dir) {
   ContactSetup out;
-  const Json& c = scene.at("contact");
   const Json& surfaces = scene.at("rigid_surfaces");
   const std::string master = c.at("master");
   if (!surfaces.contains(master)) {
     std::string known;
     for (const auto& [k, v] : surfaces.items()) known += (known.empty() ? "" : ", ") + k;
     throw InputError(
-        fmt::format("scene.contact.master: unknown rigid surface '{}' (scene.rigid_surfaces "
+        fmt::format("{}.master: unknown rigid surface '{}' (scene.rigid_surfaces "
                     "has: {})",
-                    master, known.empty() ? "none" : known));
+                    cpath, master, known.empty() ? "none" : known));
   }
   const Json& r = surfaces.at(master);
   const std::string rpath = "scene.rigid_surfaces." + master;
@@ -68,8 +67,8 @@ ContactSetup build_contact(const Json& scene, const Mesh& mesh, const LocalMesh&
       if (!mesh.surfaces.count(part)) {
         std::string known;
         for (const auto& [k, v] : mesh.surfaces) known += (known.empty() ? "" : ", ") + k;
-        throw InputError(fmt::format("scene.contact.slave: unknown surface '{}' (the mesh has: {})",
-                                     part, known));
+        throw InputError(
+            fmt::format("{}.slave: unknown surface '{}' (the mesh has: {})", cpath, part, known));
       }
       for (const auto& gf : mesh.surfaces.at(part).faces) {
         std::array<int, 4> key = gf;
@@ -132,12 +131,12 @@ ContactSetup build_contact(const Json& scene, const Mesh& mesh, const LocalMesh&
   if (law.model == FrictionLaw::Model::WlfSavkoor && !(T0 - law.T_ref > -law.C2))
     throw InputError(
         fmt::format("scene.thermal.initial_temperature: T - T_ref = {} K is at or "
-                    "below the WLF pole -C2 = {} K (scene.contact.friction."
+                    "below the WLF pole -C2 = {} K ({}.friction."
                     "rate_temperature)",
-                    T0 - law.T_ref, -law.C2));
+                    T0 - law.T_ref, -law.C2, cpath));
   if (law.model == FrictionLaw::Model::Table) {
     if (!rt.contains("file"))
-      throw InputError("scene.contact.friction.rate_temperature.file: required for model table");
+      throw InputError(cpath + ".friction.rate_temperature.file: required for model table");
     std::filesystem::path f = rt.at("file").get<std::string>();
     if (f.is_relative()) f = std::filesystem::path(scene_dir) / f;
     read_friction_table(f.string(), law);
@@ -146,6 +145,38 @@ ContactSetup build_contact(const Json& scene, const Mesh& mesh, const LocalMesh&
   out.pair = std::make_unique<ContactPair>(std::move(faces), std::move(kf), lm.x0.data(), mass,
                                            lm.num_local(), lm.num_owned, rs, prm,
                                            [&ex](double* a, int nc) { ex.sum_to_owned(a, nc); });
+  return out;
+}
+
+namespace {
+
+// the named form: an object without the pair's own keys whose entries are all objects
+bool named_pairs(const Json& contact) {
+  if (!contact.is_object() || contact.empty()) return false;
+  for (const auto& [k, v] : contact.items())
+    if (!v.is_object() || k == "slave" || k == "master" || k == "friction") return false;
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, Json>> contact_pairs(const Json& scene) {
+  std::vector<std::pair<std::string, Json>> out;
+  if (!scene.contains("contact")) return out;
+  const Json& c = scene.at("contact");
+  if (named_pairs(c)) {
+    for (const auto& [name, pair] : c.items()) out.emplace_back(name, pair);
+  } else {
+    out.emplace_back("", c);
+  }
+  return out;
+}
+
+Json resolve_contact(const Json& contact, const SchemaNode& pair_schema) {
+  if (!named_pairs(contact)) return validate(contact, pair_schema, "scene.contact");
+  Json out = Json::object();
+  for (const auto& [name, pair] : contact.items())
+    out[name] = validate(pair, pair_schema, "scene.contact." + name);
   return out;
 }
 

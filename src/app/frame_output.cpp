@@ -10,7 +10,7 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
   const ElementParts& block = src.block;
   const LocalMesh& lm = src.lm;
   NodeExchange& ex = src.ex;
-  ContactPair* contact = src.contact;
+  const bool contact = !src.contacts.empty();
   const int n = lm.num_local();
   const int ne = block.num_elements();
   std::vector<double> sym(6 * size_t(ne)), stress(9 * size_t(ne)), sed(ne);
@@ -43,22 +43,30 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
   std::vector<double> cf;
   if (contact) {
     cf.assign(kC * size_t(n), 0.0);
-    contact->compute_other_area(lm.x0.data(), src.nf.u.data(),
-                                [&ex](double* a, int nc) { ex.sum_to_owned(a, nc); });
-    const auto& nodes = contact->slave_nodes();
-    for (int s = 0; s < contact->num_slave(); ++s) {
-      if (!contact->owned(s)) continue;
-      double* c = &cf[kC * size_t(nodes[s])];
-      c[0] = contact->status()[s];
-      c[1] = contact->pressure_pcam()[s];
-      c[2] = contact->area_pcam()[s];
-      c[3] = contact->pressure_nodal()[s];
-      c[4] = contact->area_nodal()[s];
-      c[5] = contact->mu()[s];
-      c[6] = contact->slip_rate()[s];
-      c[7] = contact->energy_density(s);
-      c[8] = contact->dissipated()[s];
-      c[9] = contact->road_facing_area(s);
+    std::vector<double> best(n, -1.0);  // the largest normal force of the node so far
+    for (ContactPair* cp : src.contacts) {
+      cp->compute_other_area(lm.x0.data(), src.nf.u.data(),
+                             [&ex](double* a, int nc) { ex.sum_to_owned(a, nc); });
+      const auto& nodes = cp->slave_nodes();
+      for (int s = 0; s < cp->num_slave(); ++s) {
+        if (!cp->owned(s)) continue;
+        const int i = nodes[s];
+        double* c = &cf[kC * size_t(i)];
+        const double energy = c[8] + cp->dissipated()[s];
+        if (cp->normal_force()[s] > best[i]) {
+          best[i] = cp->normal_force()[s];
+          c[0] = cp->status()[s];
+          c[1] = cp->pressure_pcam()[s];
+          c[2] = cp->area_pcam()[s];
+          c[3] = cp->pressure_nodal()[s];
+          c[4] = cp->area_nodal()[s];
+          c[5] = cp->mu()[s];
+          c[6] = cp->slip_rate()[s];
+          c[7] = cp->energy_density(s);
+          c[9] = cp->road_facing_area(s);
+        }
+        c[8] = energy;
+      }
     }
     CF = ex.gather_nodes(cf.data(), kC, bc);
   }

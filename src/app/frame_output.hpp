@@ -10,14 +10,16 @@
 
 namespace grip {
 
-/// What a frame is made of. contact: null without a contact block; T_node: the surface
-/// temperatures of the local nodes with the thermal model, else null (T0 on the slave nodes).
+/// What a frame is made of. contacts: the contact pairs (none without a contact block); a node
+/// in several pairs shows the pair where it carries the largest normal force, and its
+/// frictional energy summed over them. T_node: the surface temperatures of the local nodes with
+/// the thermal model, else null (T0 on the slave nodes).
 struct FrameSources {
   const ElementParts& block;
   const NodalFields& nf;
   const LocalMesh& lm;
   NodeExchange& ex;
-  ContactPair* contact;
+  std::vector<ContactPair*> contacts;
   const double* T_node;
   double T0;
 };

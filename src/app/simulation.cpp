@@ -72,7 +72,28 @@ Json resolve_scene(const Json& scene) {
     throw InputError("scene.materials: needs scene.parts (the element sets that use them)");
   if (given("parts") && !given("materials"))
     throw InputError("scene.parts: needs scene.materials (the materials the parts name)");
-  Json r = validate(scene, scene_schema(), "scene");
+  // scene.contact: one pair, or named pairs with the keys of one pair each
+  const SchemaNode* pair_schema = nullptr;
+  for (const auto& [key, child] : scene_schema().children)
+    if (key == "contact") pair_schema = &child;
+  Json r;
+  if (scene.is_object() && scene.contains("contact") && contact_pairs(scene).size() > 0 &&
+      !contact_pairs(scene).front().first.empty()) {
+    Json rest = scene;
+    rest.erase("contact");
+    const Json v = validate(rest, scene_schema(), "scene");
+    const Json c = resolve_contact(scene.at("contact"), *pair_schema);
+    // keep the schema's key order: contact before thermal
+    r = Json::object();
+    for (const auto& [key, child] : scene_schema().children) {
+      if (key == "contact")
+        r["contact"] = c;
+      else if (v.contains(key))
+        r[key] = v.at(key);
+    }
+  } else {
+    r = validate(scene, scene_schema(), "scene");
+  }
   // the resolved scene keeps the form it was given in (and resolves to itself)
   if (multi) {
     r.erase("material");
@@ -176,6 +197,11 @@ class Simulation {
   double read_checkpoint();
   void fail(const std::string& what);
   void finish_result();
+  std::vector<ContactPair*> contact_pointers() const {
+    std::vector<ContactPair*> v;
+    for (const auto& p : pairs_) v.push_back(p.pair.get());
+    return v;
+  }
 
   Json scene_;
   RunOptions opt_;
@@ -192,8 +218,16 @@ class Simulation {
   double alpha_damp_ = 0;
   double added_mass_ = 0;
   // contact (built only when the scene has a contact block)
-  std::unique_ptr<ContactPair> contact_;
-  ContactTotals ctot_;
+  // contact pairs (built only when the scene has a contact block); contact_ is the first
+  struct NamedPair {
+    std::string name;  ///< "" for the single-pair form
+    std::unique_ptr<ContactPair> pair;
+    ContactTotals tot;
+  };
+  std::vector<NamedPair> pairs_;
+  ContactPair* contact_ = nullptr;
+  bool named_pairs_ = false;
+  ContactTotals ctot_;  ///< the step's totals over the pairs (this rank)
   std::vector<double> T_node_;
   double T0_ = 0;
   std::vector<std::array<int, 4>> slave_faces_global_;  ///< global node ids, for the thermal model
@@ -234,19 +268,29 @@ void Simulation::assemble() {
   if (!loads_.empty()) f_ext_.assign(3 * size_t(n), 0.0);
   alpha_damp_ = scene_.at("damping").at("mass_proportional");
   assemble_mass();
-  if (scene_.contains("contact")) {
+  for (auto& [name, pj] : contact_pairs(scene_)) {
     ContactSetup cs =
-        build_contact(scene_, mesh_, lm_, *block_, nf_.mass.data(), *ex_, opt_.scene_dir);
-    contact_ = std::move(cs.pair);
-    slave_faces_global_ = std::move(cs.slave_faces_global);
-    T0_ = cs.T0;
-    T_node_.assign(lm_.num_local(), T0_);
+        build_contact(scene_, pj, name.empty() ? "scene.contact" : "scene.contact." + name, mesh_,
+                      lm_, *block_, nf_.mass.data(), *ex_, opt_.scene_dir);
+    named_pairs_ = !name.empty();
+    if (pairs_.empty()) {
+      slave_faces_global_ = std::move(cs.slave_faces_global);
+      T0_ = cs.T0;
+      T_node_.assign(lm_.num_local(), T0_);
+    }
+    pairs_.push_back({name, std::move(cs.pair), {}});
   }
+  if (!pairs_.empty()) contact_ = pairs_.front().pair.get();
   if (scene_.at("thermal").at("enabled").get<bool>()) {
     if (!contact_)
       throw InputError(
           "scene.thermal.enabled: the thermal model is heated by friction and needs a contact "
           "block (scene.contact)");
+    if (pairs_.size() > 1)
+      throw InputError(fmt::format(
+          "scene.thermal.enabled: the thermal model heats one contact pair (scene.contact has "
+          "{}); give the heated surfaces as one pair",
+          pairs_.size()));
     thermal_ =
         std::make_unique<ThermalCoupling>(scene_.at("thermal"), mesh_, slave_faces_global_, lm_,
                                           *contact_, opt_.serial ? MPI_COMM_SELF : MPI_COMM_WORLD);
@@ -296,9 +340,28 @@ void Simulation::compute_forces(bool energies) {
   }
   if (contact_) {
     t_contact_.start();
-    ctot_ = contact_->apply(lm_.x0.data(), nf_.u.data(), nf_.v.data(), ls_.dt_prev, ls_.t,
+    for (auto& p : pairs_)
+      p.tot = p.pair->apply(lm_.x0.data(), nf_.u.data(), nf_.v.data(), ls_.dt_prev, ls_.t,
                             T_node_.data(), nf_.f.data(),
                             [this](double* a, int nc) { ex_->sum_to_owned(a, nc); });
+    ctot_ = pairs_.front().tot;
+    for (size_t k = 1; k < pairs_.size(); ++k) {
+      const ContactTotals& o = pairs_[k].tot;
+      ctot_.normal_force += o.normal_force;
+      for (int d = 0; d < 3; ++d) ctot_.friction_force[d] += o.friction_force[d];
+      ctot_.contact_area += o.contact_area;
+      ctot_.max_pressure = std::max(ctot_.max_pressure, o.max_pressure);
+      ctot_.frictional_power += o.frictional_power;
+      ctot_.damping_power += o.damping_power;
+      ctot_.road_power += o.road_power;
+      ctot_.contact_energy += o.contact_energy;
+      ctot_.nodes_in_contact += o.nodes_in_contact;
+      ctot_.wlf_clamped += o.wlf_clamped;
+      if (o.max_penetration > ctot_.max_penetration) {
+        ctot_.max_penetration = o.max_penetration;
+        ctot_.max_penetration_node = o.max_penetration_node;
+      }
+    }
     t_contact_.stop();
   }
   t_exchange_.start();
@@ -312,8 +375,9 @@ void Simulation::compute_forces(bool energies) {
 double Simulation::stable_step() {
   double dts[1] = {elem_.dt_min};
   ex_->min(dts, 1);
-  if (contact_) {
-    dts[0] = contact_->stable_step(dts[0]);
+  // each pair's penalty springs on top of the step so far (conservative for a node in two)
+  for (const auto& p : pairs_) {
+    dts[0] = p.pair->stable_step(dts[0]);
     ex_->min(dts, 1);
   }
   return dts[0];
@@ -439,16 +503,19 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
   double T_c = 0, T_max = 0, Q_body = 0, Q_road = 0;
   if (contact_) {
     double ts[2] = {0, 0}, tmax = -1e300;
-    const auto& sn = contact_->slave_nodes();
-    const auto& A = contact_->area();
-    const auto& status = contact_->status();
-    for (int s = 0; s < contact_->num_slave(); ++s) {
-      if (!contact_->owned(s)) continue;
-      const double T = T_node_[sn[s]];
-      tmax = std::max(tmax, T);
-      if (status[s] != 0) {
-        ts[0] += A[s] * T;
-        ts[1] += A[s];
+    for (const auto& p : pairs_) {
+      const ContactPair& cp = *p.pair;
+      const auto& sn = cp.slave_nodes();
+      const auto& A = cp.area();
+      const auto& status = cp.status();
+      for (int s = 0; s < cp.num_slave(); ++s) {
+        if (!cp.owned(s)) continue;
+        const double T = T_node_[sn[s]];
+        tmax = std::max(tmax, T);
+        if (status[s] != 0) {
+          ts[0] += A[s] * T;
+          ts[1] += A[s];
+        }
       }
     }
     ex_->sum(ts, 2);
@@ -489,6 +556,30 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
                              st.dt_next,
                              double(ls_.step)};
   row.insert(row.end(), part_energy.begin(), part_energy.end());
+  if (named_pairs_) {
+    // per pair: normal force, friction force x y z, mu_eff, contact area, max pressure,
+    // frictional dissipation (the pair's nodes' accumulated energy)
+    const size_t np = pairs_.size();
+    std::vector<double> v(7 * np), vmax(np);
+    for (size_t k = 0; k < np; ++k) {
+      const ContactTotals& o = pairs_[k].tot;
+      v[7 * k] = o.normal_force;
+      for (int d = 0; d < 3; ++d) v[7 * k + 1 + d] = o.friction_force[d];
+      v[7 * k + 4] = o.contact_area;
+      const ContactPair& cp = *pairs_[k].pair;
+      for (int sl = 0; sl < cp.num_slave(); ++sl)
+        if (cp.owned(sl)) v[7 * k + 5] += cp.dissipated()[sl];
+      vmax[k] = o.max_pressure;
+    }
+    ex_->sum(v.data(), static_cast<int>(v.size()));
+    ex_->max(vmax.data(), static_cast<int>(np));
+    for (size_t k = 0; k < np; ++k) {
+      const double* a = &v[7 * k];
+      const double Ft = std::sqrt(a[1] * a[1] + a[2] * a[2] + a[3] * a[3]);
+      row.insert(row.end(),
+                 {a[0], a[1], a[2], a[3], a[0] > 0 ? Ft / a[0] : 0.0, a[4], vmax[k], a[5]});
+    }
+  }
   for (const auto& c : constraints_) c->values(*ex_, row);
   if (thermal_) row.push_back(thermal_->totals().losses);
   res_.history.push_back(row);
@@ -532,6 +623,12 @@ void Simulation::history_columns() {
   res_.columns = history_base_columns();
   if (block_->named())
     for (const auto& p : block_->parts()) res_.columns.push_back("internal_energy_" + p.name);
+  if (named_pairs_)
+    for (const auto& p : pairs_)
+      for (const char* c :
+           {"normal_force", "friction_force_x", "friction_force_y", "friction_force_z", "mu_eff",
+            "contact_area", "max_contact_pressure", "frictional_dissipation"})
+        res_.columns.push_back(std::string(c) + "_" + p.name);
   for (const auto& c : constraints_) c->columns(res_.columns);
   if (thermal_) res_.columns.push_back("heat_losses");
 }
@@ -583,7 +680,7 @@ void Simulation::write_checkpoint() {
   b.insert(b.end(), nf_.u.begin(), nf_.u.end());
   b.insert(b.end(), nf_.v.begin(), nf_.v.end());
   for (const auto& c : constraints_) c->save(b);
-  if (contact_) contact_->save_state(b);
+  for (const auto& p : pairs_) p.pair->save_state(b);
   if (thermal_) thermal_->save_state(b);
   const std::string f = checkpoint_path(out_dir_);
   std::filesystem::create_directories(std::filesystem::path(f).parent_path());
@@ -642,7 +739,7 @@ double Simulation::read_checkpoint() {
   } catch (const std::runtime_error&) {
     throw InputError(fmt::format("--restart {}: checkpoint truncated", opt_.restart_dir));
   }
-  if (contact_) contact_->load_state(b, pos);
+  for (auto& p : pairs_) p.pair->load_state(b, pos);
   if (thermal_) thermal_->load_state(b, pos, T_node_.data());
   return ls_.t;
 }
@@ -763,9 +860,9 @@ RunResult Simulation::run() {
     if (frame) {
       t_output_.start();
       if (opt_.write_files)
-        write_frame(
-            fields_.get(), ls_.t,
-            {*block_, nf_, lm_, *ex_, contact_.get(), thermal_ ? T_node_.data() : nullptr, T0_});
+        write_frame(fields_.get(), ls_.t,
+                    {*block_, nf_, lm_, *ex_, contact_pointers(),
+                     thermal_ ? T_node_.data() : nullptr, T0_});
       t_output_.stop();
       while (ls_.next_field <= ls_.t + 1e-9 * f_int) ls_.next_field += f_int;
     }
@@ -793,7 +890,11 @@ void Simulation::finish_result() {
                  {"update_s", t_update_.totalElapsedTime()},
                  {"output_s", t_output_.totalElapsedTime()},
                  {"contact_s", t_contact_.totalElapsedTime()}};
-  if (contact_) res_.timers["contact_areas_s"] = contact_->area_seconds();  // inside contact_s
+  if (contact_) {
+    double area_s = 0;
+    for (const auto& p : pairs_) area_s += p.pair->area_seconds();
+    res_.timers["contact_areas_s"] = area_s;  // inside contact_s
+  }
   if (thermal_) {
     res_.timers["thermal_s"] = t_thermal_.totalElapsedTime();
     res_.thermal = thermal_->stats();

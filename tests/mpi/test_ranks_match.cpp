@@ -73,6 +73,14 @@ grip::Json block_scene(const std::string& formulation) {
     s["output"]["history_interval"] = 5e-5;
     return s;
   }
+  if (formulation == "two_pairs") {
+    // a block on a road and against a wall: two contact pairs
+    grip::Json s =
+        grip::read_scene_file(std::string(GRIP_SOURCE_DIR) + "/inputs/examples/block_wall.yaml");
+    s["time"]["end"] = 0.003;
+    s["output"]["history_interval"] = 5e-5;
+    return s;
+  }
   if (formulation == "contact_pcam") return sliding_scene("pcam");
   if (formulation == "contact_nodal") return sliding_scene("nodal");
   if (formulation.find("_top") != std::string::npos) return loaded_scene(formulation);
@@ -185,6 +193,6 @@ TEST_P(RanksMatch, HistoryEqualsOneRank) {
 INSTANTIATE_TEST_SUITE_P(Scenes, RanksMatch,
                          ::testing::Values("reduced", "fbar", "contact_pcam", "contact_nodal",
                                            "pressure_top", "velocity_top", "displacement_top",
-                                           "two_parts"));
+                                           "two_parts", "two_pairs"));
 
 }  // namespace
