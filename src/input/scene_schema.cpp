@@ -200,7 +200,12 @@ SchemaNode friction_schema() {
 SchemaNode contact_schema() {
   SchemaNode c = map_node(
       "Node-to-surface penalty contact of mesh surfaces on one rigid surface. Absent: no "
-      "contact is built.");
+      "contact is built. Either one pair (the keys below) or named pairs, `contact: {NAME: "
+      "{slave: ..., master: ..., ...}, ...}`, each with the keys below; named pairs add the "
+      "history columns normal_force_NAME, friction_force_x_NAME (y, z), mu_eff_NAME, "
+      "contact_area_NAME, max_contact_pressure_NAME, frictional_dissipation_NAME beside the "
+      "totals. A node in several pairs shows, in the fields, the pair where it carries the "
+      "largest normal force. The thermal model heats one pair.");
   c.if_given();
   c.add("slave", string_list_node("Slave surfaces of the mesh (`sides` = xmin+xmax+ymin+ymax).",
                                   std::vector<std::string>{"bottom"}));
