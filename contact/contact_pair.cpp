@@ -294,17 +294,20 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
   return tot;
 }
 
-void ContactPair::save_state(std::vector<double>& buf) const {
-  for (const auto* v : {&se_, &ft_, &stick_, &energy_, &rf_energy_, &energy_per_area_})
-    buf.insert(buf.end(), v->begin(), v->end());
+void ContactPair::export_state(double* out) const {
+  std::fill(out, out + size_t(kStateComponents) * num_local_, 0.0);
+  for (int s = 0; s < num_slave(); ++s) {
+    double* o = out + size_t(kStateComponents) * node_[s];
+    for (int k = 0; k < 3; ++k) o[k] = se_[3 * size_t(s) + k], o[3 + k] = ft_[3 * size_t(s) + k];
+    o[6] = stick_[s], o[7] = energy_[s], o[8] = rf_energy_[s], o[9] = energy_per_area_[s];
+  }
 }
 
-void ContactPair::load_state(const std::vector<double>& buf, size_t& pos) {
-  for (auto* v : {&se_, &ft_, &stick_, &energy_, &rf_energy_, &energy_per_area_}) {
-    if (pos + v->size() > buf.size())
-      throw std::runtime_error("checkpoint: contact state truncated");
-    std::copy(buf.begin() + pos, buf.begin() + pos + v->size(), v->begin());
-    pos += v->size();
+void ContactPair::import_state(const double* in) {
+  for (int s = 0; s < num_slave(); ++s) {
+    const double* o = in + size_t(kStateComponents) * node_[s];
+    for (int k = 0; k < 3; ++k) se_[3 * size_t(s) + k] = o[k], ft_[3 * size_t(s) + k] = o[3 + k];
+    stick_[s] = o[6], energy_[s] = o[7], rf_energy_[s] = o[8], energy_per_area_[s] = o[9];
   }
 }
 

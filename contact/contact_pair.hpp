@@ -105,11 +105,12 @@ class ContactPair {
   /// contact share c_s in [0, 1] of the last step (PCAM): 1 in contact, 0 beyond pcam_gap
   const std::vector<double>& contact_share() const { return share_; }
   bool owned(int s) const { return node_[s] < num_owned_; }
-  /// Checkpoint: the state that carries from one step to the next (elastic slip, last
-  /// tangential force, elastic-stick energy, dissipated energy), appended to / read from `buf`.
-  void save_state(std::vector<double>& buf) const;
-  /// Reads what save_state wrote, starting at buf[pos]; advances pos.
-  void load_state(const std::vector<double>& buf, size_t& pos);
+  /// Checkpoint by node: the state that carries from one step to the next, kStateComponents
+  /// values per local node (zero off the slave nodes): elastic slip (3), last tangential force
+  /// (3), elastic-stick energy, dissipated energy, its road-facing and per-area sums.
+  static constexpr int kStateComponents = 10;
+  void export_state(double* node_values) const;
+  void import_state(const double* node_values);
   /// wall time spent in the nodal areas (nodal and, when used, PCAM) of the steps, s
   double area_seconds() const { return area_seconds_; }
 

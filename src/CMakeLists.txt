@@ -11,6 +11,7 @@ add_library(grip_core
   parallel/exchange.cpp
   output/history.cpp
   output/fields_writer.cpp
+  output/checkpoint_file.cpp
   output/summary.cpp
 )
 target_include_directories(grip_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})

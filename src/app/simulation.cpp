@@ -20,6 +20,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 
 #include "app/constraints.hpp"
@@ -35,6 +36,7 @@
 #include "fmt/format.h"
 #include "input/schema.hpp"
 #include "mesh/mesh.hpp"
+#include "output/checkpoint_file.hpp"
 #include "output/fields_writer.hpp"
 #include "output/history.hpp"
 #include "output/summary.hpp"
@@ -193,6 +195,8 @@ class Simulation {
   void advance_positions(double dt);
   // checkpoints
   std::string checkpoint_path(const std::string& dir) const;
+  /// what a checkpoint must match to be restarted by this scene: counts and object names
+  std::map<std::string, std::string> fingerprint() const;
   void write_checkpoint();
   double read_checkpoint();
   void fail(const std::string& what);
@@ -655,92 +659,173 @@ void Simulation::open_outputs(double t_ckpt) {
   write_summary(out_dir_, {{"status", "running"}, {"ranks", ex_->size()}, {"scene", scene_}});
 }
 
-// Checkpoints (output.checkpoint_interval): the state at the top of a step, one file per rank,
-// written to a temporary and renamed; --restart loads it and continues the loop, so that the
-// restarted run repeats the uninterrupted one bit for bit (docs/theory.md section 5d).
-constexpr double kCheckpointMagic = 7.3e7;
-constexpr int kCheckpointScalars = 23;
-
+// Checkpoints (output.checkpoint_interval): the state at the top of a step in one HDF5 file of
+// named datasets (output/checkpoint_file.hpp), written by rank 0: the nodal fields and the
+// contact state in global node order, the loop's and the objects' state by name, and the
+// thermal state of each rank. --restart loads it and continues the loop: on the same number of
+// ranks the restarted run repeats the uninterrupted one bit for bit; on another number it
+// repeats it to round-off (not with the thermal model, whose CVODE state is per rank).
 std::string Simulation::checkpoint_path(const std::string& dir) const {
-  return fmt::format("{}/checkpoint/rank_{}_of_{}.bin", dir, ex_->rank(), ex_->size());
+  return dir + "/checkpoint/checkpoint.h5";
+}
+
+std::map<std::string, std::string> Simulation::fingerprint() const {
+  auto names = [](const auto& list, auto name) {
+    std::string s;
+    for (const auto& x : list) s += (s.empty() ? "" : ",") + name(x);
+    return s;
+  };
+  std::map<std::string, std::string> f;
+  f["nodes"] = std::to_string(lm_.global_nodes);
+  f["elements"] = std::to_string(lm_.global_elements);
+  f["parts"] = names(block_->parts(), [](const auto& p) { return p.name; });
+  f["constraints"] = names(constraints_, [](const auto& c) { return c->name(); });
+  f["contact pairs"] =
+      names(pairs_, [](const auto& p) { return p.name.empty() ? "(one)" : p.name; });
+  f["thermal"] = thermal_ ? "on" : "off";
+  return f;
 }
 
 void Simulation::write_checkpoint() {
-  std::vector<double> b = {kCheckpointMagic,
-                           double(ex_->size()),
-                           double(lm_.num_local()),
-                           double(constraints_.size()),
-                           ls_.t,
-                           double(ls_.step),
-                           ls_.dt_prev};
-  ledger_.save(b);
-  b.insert(b.end(), {ls_.next_hist, ls_.next_field, ls_.next_sync, ls_.dt_min, ls_.dt_max,
-                     res_.max_energy_error, res_.max_penetration, res_.max_hourglass_share,
-                     res_.dt_initial, double(res_.dt_element), ls_.warned_dt ? 1.0 : 0.0, 0.0});
-  b.insert(b.end(), nf_.u.begin(), nf_.u.end());
-  b.insert(b.end(), nf_.v.begin(), nf_.v.end());
-  for (const auto& c : constraints_) c->save(b);
-  for (const auto& p : pairs_) p.pair->save_state(b);
-  if (thermal_) thermal_->save_state(b);
-  const std::string f = checkpoint_path(out_dir_);
-  std::filesystem::create_directories(std::filesystem::path(f).parent_path());
-  {
-    std::ofstream o(f + ".tmp", std::ios::binary | std::ios::trunc);
-    o.write(reinterpret_cast<const char*>(b.data()),
-            static_cast<std::streamsize>(b.size() * sizeof(double)));
+  const bool root = ex_->rank() == 0;
+  CheckpointFile ck;
+  std::vector<double> bu, bv;
+  const double* U = ex_->gather_nodes(nf_.u.data(), 3, bu);
+  const double* V = ex_->gather_nodes(nf_.v.data(), 3, bv);
+  const size_t N3 = 3 * size_t(lm_.global_nodes);
+  if (root) {
+    ck.put("nodal.u", std::vector<double>(U, U + N3));
+    ck.put("nodal.v", std::vector<double>(V, V + N3));
+    ck.put("loop", {ls_.t, double(ls_.step), ls_.dt_prev, ls_.next_hist, ls_.next_field,
+                    ls_.next_sync, ls_.dt_min, ls_.dt_max, ls_.warned_dt ? 1.0 : 0.0});
+    std::vector<double> l;
+    ledger_.save(l);
+    ck.put("ledger", l);
+    ck.put("indicators", {res_.max_energy_error, res_.max_penetration, res_.max_hourglass_share,
+                          res_.dt_initial, double(res_.dt_element)});
+    for (const auto& c : constraints_) {
+      std::vector<double> b;
+      c->save(b);
+      if (!b.empty()) ck.put("constraint." + c->name(), b);
+    }
+    for (const auto& [key, value] : fingerprint()) ck.put_text("scene " + key, value);
+    ck.put_text("ranks", std::to_string(ex_->size()));
   }
-  std::filesystem::rename(f + ".tmp", f);
+  constexpr int kc = ContactPair::kStateComponents;
+  for (const auto& p : pairs_) {
+    std::vector<double> local(kc * size_t(lm_.num_local())), buf;
+    p.pair->export_state(local.data());
+    const double* G = ex_->gather_nodes(local.data(), kc, buf);
+    if (root)
+      ck.put("contact." + (p.name.empty() ? std::string("pair") : p.name),
+             std::vector<double>(G, G + kc * size_t(lm_.global_nodes)));
+  }
+  if (thermal_) {
+    // each rank's thermal state, gathered to rank 0
+    std::vector<double> b;
+    thermal_->save_state(b);
+    const MPI_Comm comm = opt_.serial ? MPI_COMM_SELF : MPI_COMM_WORLD;
+    const int n = ex_->size(), mine = static_cast<int>(b.size());
+    std::vector<int> counts(n), offs(n + 1, 0);
+    MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+    for (int r = 0; r < n; ++r) offs[r + 1] = offs[r] + (root ? counts[r] : 0);
+    std::vector<double> all(root ? offs[n] : 0);
+    MPI_Gatherv(b.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offs.data(), MPI_DOUBLE, 0,
+                comm);
+    if (root)
+      for (int r = 0; r < n; ++r)
+        ck.put(fmt::format("thermal.rank_{}_of_{}", r, n),
+               std::vector<double>(all.begin() + offs[r], all.begin() + offs[r + 1]));
+  }
+  if (root) {
+    std::filesystem::create_directories(out_dir_ + "/checkpoint");
+    ck.write(checkpoint_path(out_dir_));
+  }
 }
 
 // Loads the checkpoint of opt_.restart_dir; returns the time it was written at.
 double Simulation::read_checkpoint() {
-  const std::string f = checkpoint_path(opt_.restart_dir);
-  std::ifstream in(f, std::ios::binary);
-  if (!in)
-    throw InputError(fmt::format("--restart {}: no checkpoint for rank {} of {} ({})",
-                                 opt_.restart_dir, ex_->rank(), ex_->size(), f));
-  std::vector<double> b;
-  in.seekg(0, std::ios::end);
-  const auto bytes = static_cast<size_t>(in.tellg());
-  in.seekg(0);
-  b.resize(bytes / sizeof(double));
-  in.read(reinterpret_cast<char*>(b.data()),
-          static_cast<std::streamsize>(b.size() * sizeof(double)));
-  if (b.size() < size_t(kCheckpointScalars) || b[0] != kCheckpointMagic || b[1] != ex_->size() ||
-      b[2] != lm_.num_local() || b[3] != double(constraints_.size()))
-    throw InputError(
-        fmt::format("--restart {}: the checkpoint does not belong to this scene on {} rank(s)",
-                    opt_.restart_dir, ex_->size()));
-  ls_.t = b[4];
-  ls_.step = static_cast<int>(b[5]);
-  ls_.dt_prev = b[6];
-  ledger_.load(&b[7]);
-  ls_.next_hist = b[11];
-  ls_.next_field = b[12];
-  ls_.next_sync = b[13];
-  ls_.dt_min = b[14];
-  ls_.dt_max = b[15];
-  res_.max_energy_error = b[16];
-  res_.max_penetration = b[17];
-  res_.max_hourglass_share = b[18];
-  res_.dt_initial = b[19];
-  res_.dt_element = static_cast<long long>(b[20]);
-  ls_.warned_dt = b[21] != 0;
-  size_t pos = kCheckpointScalars;
-  const size_t n3 = nf_.u.size();
-  if (b.size() < pos + 2 * n3)
-    throw InputError(fmt::format("--restart {}: checkpoint truncated", opt_.restart_dir));
-  std::copy(b.begin() + pos, b.begin() + pos + n3, nf_.u.begin());
-  pos += n3;
-  std::copy(b.begin() + pos, b.begin() + pos + n3, nf_.v.begin());
-  pos += n3;
-  try {
-    for (auto& c : constraints_) c->load(b, pos);
-  } catch (const std::runtime_error&) {
-    throw InputError(fmt::format("--restart {}: checkpoint truncated", opt_.restart_dir));
+  const std::string& dir = opt_.restart_dir;
+  const std::string f = checkpoint_path(dir);
+  if (!std::filesystem::exists(f)) {
+    if (std::filesystem::exists(dir + "/checkpoint/rank_0_of_1.bin") ||
+        std::filesystem::exists(dir + "/checkpoint/rank_0_of_2.bin"))
+      throw InputError(
+          fmt::format("--restart {}: the checkpoint is of an older format (one .bin "
+                      "file per rank); run the scene again to write one",
+                      dir));
+    throw InputError(fmt::format("--restart {}: no checkpoint ({})", dir, f));
   }
-  for (auto& p : pairs_) p.pair->load_state(b, pos);
-  if (thermal_) thermal_->load_state(b, pos, T_node_.data());
+  CheckpointFile ck;
+  try {
+    ck = CheckpointFile::read(f);
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("--restart {}: {}", dir, e.what()));
+  }
+  if (ck.format() != CheckpointFile::kFormat)
+    throw InputError(fmt::format("--restart {}: checkpoint format {}, this grip reads format {}",
+                                 dir, ck.format(), CheckpointFile::kFormat));
+  for (const auto& [key, mine] : fingerprint()) {
+    const std::string theirs = ck.text("scene " + key);
+    if (theirs != mine)
+      throw InputError(
+          fmt::format("--restart {}: the checkpoint is of another scene: {} {} (this "
+                      "scene: {})",
+                      dir, key, theirs.empty() ? "none" : theirs, mine));
+  }
+  const int ranks = std::stoi(ck.text("ranks").empty() ? "0" : ck.text("ranks"));
+  if (thermal_ && ranks != ex_->size())
+    throw InputError(
+        fmt::format("--restart {}: the thermal state was written on {} rank(s); "
+                    "restart a thermal scene on {} rank(s)",
+                    dir, ranks, ranks));
+  try {
+    const auto& loop = ck.get("loop");
+    ls_.t = loop.at(0);
+    ls_.step = static_cast<int>(loop.at(1));
+    ls_.dt_prev = loop.at(2);
+    ls_.next_hist = loop.at(3);
+    ls_.next_field = loop.at(4);
+    ls_.next_sync = loop.at(5);
+    ls_.dt_min = loop.at(6);
+    ls_.dt_max = loop.at(7);
+    ls_.warned_dt = loop.at(8) != 0;
+    ledger_.load(ck.get("ledger").data());
+    const auto& ind = ck.get("indicators");
+    res_.max_energy_error = ind.at(0);
+    res_.max_penetration = ind.at(1);
+    res_.max_hourglass_share = ind.at(2);
+    res_.dt_initial = ind.at(3);
+    res_.dt_element = static_cast<long long>(ind.at(4));
+    const auto& U = ck.get("nodal.u");
+    const auto& V = ck.get("nodal.v");
+    for (int i = 0; i < lm_.num_local(); ++i)
+      for (int d = 0; d < 3; ++d) {
+        nf_.u[3 * i + d] = U.at(3 * size_t(lm_.node_gid[i]) + d);
+        nf_.v[3 * i + d] = V.at(3 * size_t(lm_.node_gid[i]) + d);
+      }
+    for (auto& c : constraints_)
+      if (ck.has("constraint." + c->name())) {
+        size_t pos = 0;
+        c->load(ck.get("constraint." + c->name()), pos);
+      }
+    constexpr int kc = ContactPair::kStateComponents;
+    for (auto& p : pairs_) {
+      const auto& G = ck.get("contact." + (p.name.empty() ? std::string("pair") : p.name));
+      std::vector<double> local(kc * size_t(lm_.num_local()));
+      for (int i = 0; i < lm_.num_local(); ++i)
+        for (int k = 0; k < kc; ++k)
+          local[kc * size_t(i) + k] = G.at(kc * size_t(lm_.node_gid[i]) + k);
+      p.pair->import_state(local.data());
+    }
+    if (thermal_) {
+      size_t pos = 0;
+      thermal_->load_state(ck.get(fmt::format("thermal.rank_{}_of_{}", ex_->rank(), ex_->size())),
+                           pos, T_node_.data());
+    }
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("--restart {}: checkpoint incomplete: {}", dir, e.what()));
+  }
   return ls_.t;
 }
 

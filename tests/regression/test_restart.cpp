@@ -43,7 +43,7 @@ void restart_matches(const std::string& file, const fs::path& dir) {
   grip::RunOptions full;
   full.output_dir = (dir / "full").string();
   const grip::RunResult a = grip::run_scene(scene(file), full);
-  ASSERT_TRUE(fs::exists(dir / "full" / "checkpoint" / "rank_0_of_1.bin"));
+  ASSERT_TRUE(fs::exists(dir / "full" / "checkpoint" / "checkpoint.h5"));
   fs::copy(dir / "full", dir / "from", fs::copy_options::recursive);
   grip::RunOptions re;
   re.output_dir = (dir / "re").string();
@@ -68,7 +68,7 @@ TEST(Restart, ContinuesBitForBit) {
   grip::RunOptions full;
   full.output_dir = (kDir / "full").string();
   const grip::RunResult a = grip::run_scene(scene(), full);
-  ASSERT_TRUE(fs::exists(kDir / "full" / "checkpoint" / "rank_0_of_1.bin"));
+  ASSERT_TRUE(fs::exists(kDir / "full" / "checkpoint" / "checkpoint.h5"));
   // the checkpoint holds the state of the last checkpoint time (4 ms): restart from a copy
   fs::copy(kDir / "full", kDir / "from", fs::copy_options::recursive);
   grip::RunOptions re;
@@ -98,7 +98,46 @@ TEST(Restart, MissingCheckpointIsAnInputError) {
     grip::run_scene(scene(), re);
     ADD_FAILURE() << "no error";
   } catch (const grip::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("no checkpoint for rank 0 of 1"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("no checkpoint ("), std::string::npos) << e.what();
   }
+}
+
+// A checkpoint names what it belongs to: another scene, an older format or a thermal scene on
+// another number of ranks is refused with one line naming what differs.
+TEST(Restart, RefusesWhatDoesNotMatch) {
+  const fs::path dir = kDir / "refuse";
+  fs::remove_all(dir);
+  grip::RunOptions full;
+  full.output_dir = (dir / "full").string();
+  grip::run_scene(scene(), full);
+  auto error = [&](const grip::Json& s, const fs::path& from) {
+    grip::RunOptions re;
+    re.write_files = false;
+    re.restart_dir = from.string();
+    try {
+      grip::run_scene(s, re);
+    } catch (const grip::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // another mesh (8 x 8 x 3 -> 8 x 8 x 4 cells): the first count that differs is named
+  grip::Json other = scene();
+  other["mesh"]["cells"] = grip::Json::array({8, 8, 4});
+  const std::string m = error(other, dir / "full");
+  EXPECT_NE(m.find("the checkpoint is of another scene: elements 192 (this scene: 256)"),
+            std::string::npos)
+      << m;
+  // another constraint name
+  grip::Json renamed = scene();
+  renamed["constraints"]["plate"] = renamed["constraints"]["top_plate"];
+  renamed["constraints"].erase("top_plate");
+  EXPECT_NE(error(grip::resolve_scene(renamed), dir / "full")
+                .find("constraints top_plate (this scene: plate)"),
+            std::string::npos);
+  // an older format: one positional .bin file per rank
+  fs::create_directories(dir / "old" / "checkpoint");
+  std::ofstream(dir / "old" / "checkpoint" / "rank_0_of_1.bin") << "x";
+  EXPECT_NE(error(scene(), dir / "old").find("the checkpoint is of an older format"),
+            std::string::npos);
 }
