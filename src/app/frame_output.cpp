@@ -13,15 +13,16 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
   const bool contact = !src.contacts.empty();
   const int n = lm.num_local();
   const int ne = block.num_elements();
-  std::vector<double> sym(6 * size_t(ne)), stress(9 * size_t(ne)), sed(ne);
-  block.element_fields(src.nf.u.data(), sym.data(), sed.data());
-  // element_fields gives xx yy zz xy yz xz. Written as the full 3 x 3 tensor, row-major (XDMF
-  // "Tensor", for ParaView's tensor filters; its readers label the components 0..8), and as
-  // the six named scalars stress_xx ... stress_xz that every reader shows by name. (A symmetric
-  // "Tensor6" is stored xx xy xz yy yz zz by the XDMF convention but labelled XX YY ZZ XY YZ XZ
-  // by ParaView's Xdmf3 reader: its "ZZ" would show a shear stress.)
-  for (int e = 0; e < ne; ++e) {
-    const double* a = &sym[6 * size_t(e)];
+  std::vector<double> stress(9 * size_t(ne)), sed(ne);
+  block.element_fields(src.nf.u.data(), stress.data(), sed.data());
+  // element_fields gives xx yy zz xy yz xz (6 per element, packed). Written as the full 3 x 3
+  // tensor, row-major (XDMF "Tensor", for ParaView's tensor filters; its readers label the
+  // components 0..8), and as the six named scalars stress_xx ... stress_xz that every reader
+  // shows by name. (A symmetric "Tensor6" is stored xx xy xz yy yz zz by the XDMF convention
+  // but labelled XX YY ZZ XY YZ XZ by ParaView's Xdmf3 reader: its "ZZ" would show a shear.)
+  // Expanded in place from the last element down, so that no 6-per-element copy is needed.
+  for (int e = ne - 1; e >= 0; --e) {
+    const double* a = &stress[6 * size_t(e)];
     const double full[9] = {a[0], a[3], a[5], a[3], a[1], a[4], a[5], a[4], a[2]};
     std::copy(full, full + 9, &stress[9 * size_t(e)]);
   }
@@ -91,15 +92,12 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
         {"slip_rate", 1, C(6)},          {"surface_temperature", 1, temp.data()},
         {"frictional_energy", 1, C(8)},  {"frictional_energy_density", 1, C(7)},
         {"road_facing_area", 1, C(9)}};
-    const int NE = lm.global_elements;
+    // the named components: columns of the gathered tensor, written without a copy
     static const std::pair<const char*, int> kPart[6] = {{"stress_xx", 0}, {"stress_yy", 4},
                                                          {"stress_zz", 8}, {"stress_xy", 1},
                                                          {"stress_yz", 5}, {"stress_xz", 2}};
-    std::vector<std::vector<double>> parts(6, std::vector<double>(NE));
-    for (int k = 0; k < 6; ++k)
-      for (int e = 0; e < NE; ++e) parts[k][e] = S[9 * size_t(e) + kPart[k].second];
     std::vector<FieldsWriter::Field> ef = {{"stress", 9, S}};
-    for (int k = 0; k < 6; ++k) ef.push_back({kPart[k].first, 1, parts[k].data()});
+    for (int k = 0; k < 6; ++k) ef.push_back({kPart[k].first, 1, S + kPart[k].second, 9});
     ef.push_back({"strain_energy_density", 1, W});
     ef.push_back({"part", 1, P});
     writer->write_frame(t, nf, ef);

@@ -88,7 +88,7 @@ void clone_file(const fs::path& from, const fs::path& to) {
 /// Writes a contiguous dataset loc/name of shape dims (1-D or 2-D) from data in memory type mem.
 void write_dataset(hid_t loc, const std::string& name, const std::string& object, hid_t file_type,
                    hid_t mem_type, std::vector<hsize_t> dims, const void* data,
-                   const std::string& path) {
+                   const std::string& path, hsize_t stride = 0) {
   Space space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), path,
                     "create dataspace for " + object));
   Dataset set(check(
@@ -97,9 +97,19 @@ void write_dataset(hid_t loc, const std::string& name, const std::string& object
   hsize_t count = 1;
   for (hsize_t d : dims) count *= d;
   // HDF5 refuses a null buffer even for zero elements (an empty mesh or field)
-  if (count > 0)
+  if (count > 0 && stride > 0) {
+    // memory rows of `stride` values, of which the first dims[1] (or 1) are the dataset's
+    const hsize_t cols = dims.size() > 1 ? dims[1] : 1;
+    const hsize_t mem_dims[2] = {dims[0], stride}, start[2] = {0, 0}, block[2] = {dims[0], cols};
+    Space mem(check(H5Screate_simple(2, mem_dims, nullptr), path, "create memory space"));
+    check(H5Sselect_hyperslab(mem.get(), H5S_SELECT_SET, start, nullptr, block, nullptr), path,
+          "select the components of " + object);
+    check(H5Dwrite(set.get(), mem_type, mem.get(), H5S_ALL, H5P_DEFAULT, data), path,
+          "write dataset " + object);
+  } else if (count > 0) {
     check(H5Dwrite(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path,
           "write dataset " + object);
+  }
   check(set.close(), path, "close dataset " + object);
 }
 
@@ -219,8 +229,9 @@ void FieldsWriter::write_frame(double t, const std::vector<Field>& node_fields,
     for (const auto& f : fields) {
       std::vector<hsize_t> dims{static_cast<hsize_t>(rows)};
       if (f.components > 1) dims.push_back(static_cast<hsize_t>(f.components));
+      const hsize_t stride = f.stride > f.components ? static_cast<hsize_t>(f.stride) : 0;
       write_dataset(g.get(), f.name, where + "/" + f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims,
-                    f.values, path);
+                    f.values, path, stride);
       names.emplace_back(f.name, f.components);
     }
   };

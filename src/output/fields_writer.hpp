@@ -24,11 +24,14 @@ class FieldsWriter {
   FieldsWriter(const std::string& directory, const std::vector<double>& x0,
                const std::vector<std::array<int, 8>>& hex);
 
-  /// A field of one frame: name, components per entity (1, 3, 6 or 9), values [n][ncomp].
+  /// A field of one frame: name, components per entity (1, 3, 6 or 9), values [n][ncomp];
+  /// with a stride, values [n][stride] of which the first `components` of each row are
+  /// written (components of a larger array, without a copy).
   struct Field {
     std::string name;
     int components;
     const double* values;
+    int stride = 0;  ///< values per entity in memory; 0: components
   };
 
   /// Writes one frame at time t; node_fields have num_nodes rows, element_fields num_elements.
