@@ -32,10 +32,14 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
   const double* V = ex.gather_nodes(src.nf.v.data(), 3, bv);
   const double* S = ex.gather_elements(stress.data(), 9, bs);
   const double* W = ex.gather_elements(sed.data(), 1, bw);
-  // the part of each element (its index in scene.parts; 0 for the single-part form)
-  std::vector<double> part(ne), bp;
-  for (int e = 0; e < ne; ++e) part[e] = block.part_of_element()[e];
-  const double* P = ex.gather_elements(part.data(), 1, bp);
+  // the part of each element (its index in scene.parts), for scenes with named parts
+  std::vector<double> part, bp;
+  const double* P = nullptr;
+  if (block.named()) {
+    part.resize(ne);
+    for (int e = 0; e < ne; ++e) part[e] = block.part_of_element()[e];
+    P = ex.gather_elements(part.data(), 1, bp);
+  }
   // contact fields on local nodes: status, p, A, p_nodal, A_nodal, mu, slip rate, energy
   // density, energy, road-facing area (gathered only when the scene has contact; otherwise
   // every frame gets one zero field)
@@ -99,7 +103,7 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
     std::vector<FieldsWriter::Field> ef = {{"stress", 9, S}};
     for (int k = 0; k < 6; ++k) ef.push_back({kPart[k].first, 1, S + kPart[k].second, 9});
     ef.push_back({"strain_energy_density", 1, W});
-    ef.push_back({"part", 1, P});
+    if (P) ef.push_back({"part", 1, P});
     writer->write_frame(t, nf, ef);
   }
 }

@@ -73,16 +73,21 @@ ElementParts::ElementParts(const Json& scene, const Mesh& mesh, LocalMesh& lm) {
       const std::string path = "scene.parts." + name;
       const std::string set = pj.at("elements");
       const std::string mat = pj.at("material");
-      if (!mesh.element_sets.count(set)) {
-        std::string known;
-        for (const auto& [k, v] : mesh.element_sets) known += (known.empty() ? "" : ", ") + k;
+      if (set != "all" && !mesh.element_sets.count(set)) {
+        std::string known = "all";
+        for (const auto& [k, v] : mesh.element_sets) known += ", " + k;
         throw InputError(fmt::format("{}.elements: unknown element set '{}' (the mesh has: {})",
                                      path, set, known));
       }
       if (!materials.contains(mat))
         throw InputError(fmt::format("{}.material: unknown material '{}' (scene.materials has: {})",
                                      path, mat, known_keys(materials)));
-      for (int e : mesh.element_sets.at(set)) {
+      std::vector<int> every;
+      if (set == "all") {
+        every.resize(mesh.num_elements());
+        for (int e = 0; e < mesh.num_elements(); ++e) every[e] = e;
+      }
+      for (int e : set == "all" ? every : mesh.element_sets.at(set)) {
         if (global_part[e] >= 0)
           throw InputError(
               fmt::format("{}.elements: element {} is also in part '{}' (an element "
@@ -120,9 +125,6 @@ ElementParts::ElementParts(const Json& scene, const Mesh& mesh, LocalMesh& lm) {
     }
     lm.hex.clear();
   }
-  volume_.assign(num_elements_, 0.0);
-  for (const auto& p : parts_)
-    for (size_t j = 0; j < p.elements.size(); ++j) volume_[p.elements[j]] = p.block->volumes()[j];
   part_energy_.assign(parts_.size(), 0.0);
 }
 

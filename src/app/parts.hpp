@@ -49,14 +49,16 @@ class ElementParts {
   double scale_density(const std::vector<double>& factor);
   /// K + 4/3 G of the element's material at the reference state, and its reference volume
   double wave_modulus(int element) const { return parts_[part_of_[element]].block->wave_modulus(); }
-  double volume(int element) const { return volume_[element]; }
+  double volume(int element) const {
+    return parts_[part_of_[element]].block->volumes()[index_in_part_[element]];
+  }
 
  private:
   bool named_ = false;
   int num_elements_ = 0;
   std::vector<Part> parts_;
   std::vector<int> part_of_, index_in_part_;
-  std::vector<double> volume_, part_energy_;
+  std::vector<double> part_energy_;
 };
 
 /// The material model of a scene entry (path: its key path, for messages).

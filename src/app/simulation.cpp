@@ -31,6 +31,7 @@
 #include "app/parts.hpp"
 #include "app/step_objects.hpp"
 #include "app/thermal_coupling.hpp"
+#include "app/watchdogs.hpp"
 #include "common/error.hpp"
 #include "contact/contact_pair.hpp"
 #include "fmt/format.h"
@@ -153,16 +154,6 @@ struct LoopState {
   bool warned_dt = false;
 };
 
-// The scene's limits (scene.watchdog) and the one-line messages of a stop.
-struct Watchdog {
-  double energy = 0, penetration = 0, wlf_clamps = 0, max_temperature = 0;
-  explicit Watchdog(const Json& w)
-      : energy(w.at("energy_error")),
-        penetration(w.at("penetration")),
-        wlf_clamps(w.at("wlf_clamps").get<double>()),
-        max_temperature(w.at("max_temperature")) {}
-};
-
 class Simulation {
  public:
   Simulation(const Json& scene, const RunOptions& opt)
@@ -210,7 +201,7 @@ class Simulation {
   Json scene_;
   RunOptions opt_;
   std::string out_dir_;
-  Watchdog watch_;
+  Watchdogs watch_;
   Mesh mesh_;
   LocalMesh lm_;
   std::unique_ptr<NodeExchange> ex_;
@@ -406,16 +397,8 @@ void Simulation::thermal_sync() {
         tw[0] = std::max(tw[0], T);
     }
   ex_->max(tw, 2);
-  if (tw[1] > 0)
-    fail(
-        fmt::format("surface temperature is not finite at {:.0f} node(s) at step {}, t = "
-                    "{:.6g} s",
-                    tw[1], ls_.step, ls_.t));
-  if (tw[0] > watch_.max_temperature)
-    fail(
-        fmt::format("surface temperature {:.1f} K above scene.watchdog.max_temperature = "
-                    "{:.1f} K at step {}, t = {:.6g} s",
-                    tw[0], watch_.max_temperature, ls_.step, ls_.t));
+  const std::string stop = watch_.temperature(tw[0], tw[1], ls_.step, ls_.t);
+  if (!stop.empty()) fail(stop);
 }
 
 // v(n+1/2) of the owned nodes, then the constraints'; the powers of the external forces and of
@@ -458,23 +441,16 @@ void Simulation::update_velocities(const StepTimes& st, PowerPair& external, Pow
 // Penetration and WLF-clamp watchdogs (cmax: max pressure, clamps, penetration over ranks).
 void Simulation::check_contact(const double cmax[3]) {
   res_.max_penetration = std::max(res_.max_penetration, cmax[2]);
-  if (cmax[2] > watch_.penetration) {
+  if (watch_.penetration_exceeded(cmax[2])) {
     // the node: the lowest global id among the ranks that hold the largest value
     double id = ctot_.max_penetration == cmax[2] && ctot_.max_penetration_node >= 0
                     ? -double(lm_.node_gid[ctot_.max_penetration_node])
                     : -1e300;
     ex_->max(&id, 1);
-    fail(
-        fmt::format("node {} penetrates the master by {:.3g} of its face length, above "
-                    "scene.watchdog.penetration = {:.3g}, at step {}, t = {:.6g} s (raise "
-                    "contact.penalty_scale)",
-                    static_cast<long long>(-id), cmax[2], watch_.penetration, ls_.step, ls_.t));
+    fail(watch_.penetration(cmax[2], static_cast<long long>(-id), ls_.step, ls_.t));
   }
-  if (cmax[1] > watch_.wlf_clamps)
-    fail(
-        fmt::format("{:.0f} contact nodes had T - T_ref at or below the WLF pole -C2 in one "
-                    "step, above scene.watchdog.wlf_clamps = {:.0f}, at step {}, t = {:.6g} s",
-                    cmax[1], watch_.wlf_clamps, ls_.step, ls_.t));
+  const std::string stop = watch_.wlf_clamps(cmax[1], ls_.step, ls_.t);
+  if (!stop.empty()) fail(stop);
 }
 
 // One history row at t(n): energies and balance, contact and thermal totals, the constraints'
@@ -589,11 +565,8 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
   res_.history.push_back(row);
   if (history_) history_->write_row(row);
   while (ls_.next_hist <= ls_.t + 1e-9 * h_int_) ls_.next_hist += h_int_;
-  if (ls_.step >= kEnergyCheckStart && err > watch_.energy)
-    fail(
-        fmt::format("energy balance error {:.3g} above scene.watchdog.energy_error = {:.3g} "
-                    "at step {}, t = {:.6g} s",
-                    err, watch_.energy, ls_.step, ls_.t));
+  const std::string stop = watch_.energy(err, ls_.step, kEnergyCheckStart, ls_.t);
+  if (!stop.empty()) fail(stop);
 }
 
 void Simulation::progress(bool final, double t_end, double dt_next) {
@@ -872,8 +845,7 @@ RunResult Simulation::run() {
     compute_forces(hist);
     if (thermal_ && (final || ls_.t >= ls_.next_sync - 1e-9 * thermal_->interval())) thermal_sync();
     if (elem_.inverted >= 0)
-      fail(fmt::format("element {} inverted (J = {:.3g}) at step {}, t = {:.6g} s",
-                       lm_.elem_gid[elem_.inverted], elem_.inverted_J, ls_.step, ls_.t));
+      fail(watch_.inversion(lm_.elem_gid[elem_.inverted], elem_.inverted_J, ls_.step, ls_.t));
     // the step dt(n+1/2)
     const double dt_stable = stable_step();
     double dt = dt_fixed > 0 ? dt_fixed : safety * dt_stable;
@@ -935,9 +907,7 @@ RunResult Simulation::run() {
                       contact_ ? ctot_.max_penetration : 0.0};
     ex_->max(cmax, 3);
     if (contact_) check_contact(cmax);
-    if (!std::isfinite(sums[4]))
-      fail(fmt::format("velocity is not finite at step {}, t = {:.6g} s (dt = {:.3g} s)", ls_.step,
-                       ls_.t, st.dt_next));
+    if (!std::isfinite(sums[4])) fail(watch_.velocity(sums[4], ls_.step, ls_.t, st.dt_next));
     const EnergyLedger::AtStep w =
         ledger_.advance(st.dt_prev, st.dt_next, sums[0], sums[1], sums[2], sums[3], sums[5]);
     // output when due

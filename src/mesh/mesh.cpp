@@ -12,11 +12,6 @@ const int kHexFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
                              {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
 
 void add_surface_node_sets(Mesh& mesh) {
-  if (!mesh.element_sets.count("all")) {
-    std::vector<int>& all = mesh.element_sets["all"];
-    all.resize(mesh.num_elements());
-    for (int e = 0; e < mesh.num_elements(); ++e) all[e] = e;
-  }
   for (const auto& [name, surface] : mesh.surfaces) {
     if (mesh.node_sets.count(name)) continue;
     std::vector<int> nodes;

@@ -26,7 +26,7 @@ struct Mesh {
   std::vector<std::array<int, 8>> hex;                ///< element -> 8 global node ids
   std::map<std::string, std::vector<int>> node_sets;  ///< sorted, unique global node ids
   std::map<std::string, QuadSurface> surfaces;
-  /// sorted, unique global element ids; every mesh has `all`
+  /// sorted, unique global element ids (the set `all` of every element is implicit)
   std::map<std::string, std::vector<int>> element_sets;
 
   int num_nodes() const { return static_cast<int>(x0.size() / 3); }
@@ -38,7 +38,7 @@ struct Mesh {
 extern const int kHexFaces[6][4];
 
 /// Node sets and surfaces derived from a surface list: the node set of every surface is added
-/// under the same name if not already present; the element set `all` is added.
+/// under the same name if not already present.
 void add_surface_node_sets(Mesh& mesh);
 
 /// Checks that every element has positive volume at its 8 corners; throws InputError naming

@@ -242,7 +242,6 @@ TEST(GmshReader, ExtrudedBox) {
   // the physical volume: an element set of all 12 hexahedra and the node set of their nodes
   ASSERT_EQ(m.element_sets.count("body"), 1u);
   EXPECT_EQ(m.element_sets.at("body").size(), 12u);
-  EXPECT_EQ(m.element_sets.at("all").size(), 12u);
   EXPECT_EQ(m.node_sets.at("body").size(), 36u);
 }
 

@@ -1,0 +1,65 @@
+#include "app/watchdogs.hpp"
+
+#include <cmath>
+
+#include "fmt/format.h"
+
+namespace grip {
+
+Watchdogs::Watchdogs(const Json& w)
+    : energy_(w.at("energy_error")),
+      penetration_(w.at("penetration")),
+      wlf_clamps_(w.at("wlf_clamps").get<double>()),
+      max_temperature_(w.at("max_temperature")) {}
+
+std::string Watchdogs::velocity(double abs_sum, int step, double t, double dt) const {
+  if (std::isfinite(abs_sum)) return "";
+  return fmt::format("velocity is not finite at step {}, t = {:.6g} s (dt = {:.3g} s)", step, t,
+                     dt);
+}
+
+std::string Watchdogs::inversion(long long element, double J, int step, double t) const {
+  if (element < 0) return "";
+  return fmt::format("element {} inverted (J = {:.3g}) at step {}, t = {:.6g} s", element, J, step,
+                     t);
+}
+
+std::string Watchdogs::penetration(double worst, long long node, int step, double t) const {
+  if (!(worst > penetration_)) return "";
+  return fmt::format(
+      "node {} penetrates the master by {:.3g} of its face length, above "
+      "scene.watchdog.penetration = {:.3g}, at step {}, t = {:.6g} s (raise "
+      "contact.penalty_scale)",
+      node, worst, penetration_, step, t);
+}
+
+std::string Watchdogs::wlf_clamps(double count, int step, double t) const {
+  if (!(count > wlf_clamps_)) return "";
+  return fmt::format(
+      "{:.0f} contact nodes had T - T_ref at or below the WLF pole -C2 in one "
+      "step, above scene.watchdog.wlf_clamps = {:.0f}, at step {}, t = {:.6g} s",
+      count, wlf_clamps_, step, t);
+}
+
+std::string Watchdogs::temperature(double max_T, double non_finite, int step, double t) const {
+  if (non_finite > 0)
+    return fmt::format(
+        "surface temperature is not finite at {:.0f} node(s) at step {}, t = "
+        "{:.6g} s",
+        non_finite, step, t);
+  if (!(max_T > max_temperature_)) return "";
+  return fmt::format(
+      "surface temperature {:.1f} K above scene.watchdog.max_temperature = "
+      "{:.1f} K at step {}, t = {:.6g} s",
+      max_T, max_temperature_, step, t);
+}
+
+std::string Watchdogs::energy(double error, int step, int from, double t) const {
+  if (step < from || !(error > energy_)) return "";
+  return fmt::format(
+      "energy balance error {:.3g} above scene.watchdog.energy_error = {:.3g} "
+      "at step {}, t = {:.6g} s",
+      error, energy_, step, t);
+}
+
+}  // namespace grip
