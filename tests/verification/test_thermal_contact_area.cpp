@@ -108,11 +108,11 @@ TEST(ThermalContactArea, CoarseAndFineSideMeshAgreeWithPcam) {
   for (const auto* r : {&coarse, &fine, &nodal}) EXPECT_LT(std::abs(closure(*r)), 1e-6);
   const char* c = "heat through the contact area, 30 x 15 x 8 mm block, slave bottom + sides";
   grip::test::record(c, "pcam: coarse / fine side mesh temperature rise - 1", dc / df - 1, 0.04)
-      .check("near")
       .note("6 x 3 x 2 against 6 x 3 x 16 cells");
   grip::test::record(c, "pcam coarse: worst vs Duhamel of the own flux (t > 5 ms)", wc, 0.04);
   grip::test::record(c, "pcam fine: worst vs Duhamel of the own flux (t > 5 ms)", wf, 0.04);
-  grip::test::record(c, "nodal: coarse / fine side mesh temperature rise - 1", dn / dnf - 1, -0.1)
+  grip::test::record(c, "nodal: coarse / fine side mesh temperature rise - 1", dn / dnf - 1, -1.0)
+      .upper(-0.1)
       .note("side faces dilute the edge flux: expected below -10 %");
   grip::test::record(c, "pcam coarse: energy closure", std::abs(closure(coarse)), 1e-6);
 }
