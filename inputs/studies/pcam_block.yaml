@@ -1,8 +1,8 @@
 # What it shows: the PCAM paper's work-precision claim (PCAM on a coarse mesh gives the friction
 # of the finest mesh at a fraction of the run time): friction coefficient of the sliding block
-# at 8 bar (inputs/paper/block_sliding.yaml, mean mu_eff over 14-24 ms) for side-mesh densities
-# with the nodal area and with PCAM, against the finest nodal run, with the run times. The same
-# runs as docs/pcam.md (b) at 8 bar.
+# at 8 bar (inputs/paper/block_sliding.yaml, mean mu_eff over 14-24 ms) for meshes refined in
+# all three directions, with the nodal area and with PCAM, against the finest nodal run, with
+# the run times (docs/pcam.md has these and the side-mesh refinement at every load).
 # Run: build/grip study inputs/studies/pcam_block.yaml   (about 15 minutes: the fine runs)
 study:
   title: PCAM block, side-mesh density, nodal against pcam
