@@ -80,8 +80,8 @@ Json resolve_scene(const Json& scene) {
   for (const auto& [key, child] : scene_schema().children)
     if (key == "contact") pair_schema = &child;
   Json r;
-  if (scene.is_object() && scene.contains("contact") && contact_pairs(scene).size() > 0 &&
-      !contact_pairs(scene).front().first.empty()) {
+  const auto pairs = contact_pairs(scene);  // the named form: pairs with names
+  if (!pairs.empty() && !pairs.front().first.empty()) {
     Json rest = scene;
     rest.erase("contact");
     const Json v = validate(rest, scene_schema(), "scene");

@@ -101,11 +101,6 @@ LocalMesh distribute(const Mesh& mesh, int rank, int num_ranks) {
       lm.hex.push_back(h);
       lm.elem_gid.push_back(e);
     }
-  for (const auto& [name, elems] : mesh.element_sets) {
-    auto& out = lm.element_sets[name];
-    for (int e : elems)
-      if (elocal[e] >= 0) out.push_back(elocal[e]);
-  }
   for (const auto& [name, nodes] : mesh.node_sets) {
     auto& out = lm.node_sets[name];
     for (int g : nodes)

@@ -26,7 +26,6 @@ struct LocalMesh {
   std::vector<int> interface;
   std::map<std::string, std::vector<int>> node_sets;  ///< local ids of the set's local nodes
   std::map<std::string, QuadSurface> surfaces;        ///< faces of local elements, local ids
-  std::map<std::string, std::vector<int>> element_sets;  ///< local elements of each set
   int global_nodes = 0, global_elements = 0;
 
   int num_local() const { return static_cast<int>(node_gid.size()); }
