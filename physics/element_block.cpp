@@ -1,5 +1,7 @@
 // Hex8 kernels. References: Flanagan & Belytschko, IJNME 17 (1981) 679 (uniform-strain
 // B and hourglass vectors); de Souza Neto, Peric, Owen, IJSS 33 (1996) 3277 (F-bar);
+// Belytschko & Bindeman, CMAME 105 (1993) 225 (assumed-strain stabilisation, ASQBI);
+// Puso, IJNME 49 (2000) 1029 (physically stabilised one-point hexahedron);
 // Abaqus Analysis User's Guide 6.3.3 (stable step with bulk viscosity).
 #include "physics/element_block.hpp"
 
@@ -87,8 +89,18 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
                            Material material, ElementParams params)
     : conn_(std::move(conn)), material_(std::move(material)), params_(params) {
   G0_ = std::visit([](const auto& m) { return m.shear_modulus(); }, material_);
+  {
+    // small-strain nu of the material, for the assumed-strain stabilisation
+    const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    double K0, Gs;
+    std::visit([&](const auto& m) { m.wave_moduli(I, 1.0, K0, Gs); }, material_);
+    const double nu = (3 * K0 - 2 * Gs) / (2 * (3 * K0 + Gs));
+    lam_mu_ = (K0 - 2.0 / 3.0 * Gs) / Gs;
+    nubar_ = nu / (1 - nu);
+  }
   const int ne = num_elements();
-  const bool reduced = params_.formulation == Formulation::Reduced;
+  const bool assumed = params_.formulation == Formulation::AssumedStrain;
+  const bool reduced = params_.formulation == Formulation::Reduced || assumed;
   rho_.assign(ne, params_.density);
   V0_.resize(ne);
   if (reduced) B0_.resize(24 * size_t(ne));  // full, fbar use the Gauss-point data
@@ -96,7 +108,10 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
   mass_weights_.assign(8 * size_t(ne), 0.0);
   if (reduced) {
     gamma_.resize(32 * size_t(ne));
-    kappa_.resize(ne);
+    if (assumed)
+      frame_.resize(12 * size_t(ne));
+    else
+      kappa_.resize(ne);
   } else {
     gp_.resize(80 * size_t(ne));
   }
@@ -154,7 +169,15 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
       }
       // kappa = 16/3 s G V B:B; with s = 0.5 the xi*eta mode of a cube has the energy of a
       // fully integrated element at nu = 0 (docs/theory.md).
-      kappa_[e] = 16.0 / 3.0 * params_.hourglass_stiffness * G0_ * V * BB;
+      if (!assumed) kappa_[e] = 16.0 / 3.0 * params_.hourglass_stiffness * G0_ * V * BB;
+    }
+    if (assumed) {
+      // element axes: the rotation of the centre Jacobian Jc = R0 U0; half-lengths: the lengths
+      // of its columns (Jc = R0 diag(a) for a rectangular box)
+      double* fr = &frame_[12 * size_t(e)];
+      t3::polar_rotation(Jc, fr);
+      for (int k = 0; k < 3; ++k)
+        fr[9 + k] = 1.0 / std::sqrt(Jc[k] * Jc[k] + Jc[3 + k] * Jc[3 + k] + Jc[6 + k] * Jc[6 + k]);
     }
   }
 }
@@ -170,7 +193,52 @@ void ElementBlock::release_setup_data() {
   mass_weights_.shrink_to_fit();
 }
 
-template <class Mat>
+namespace {
+
+// Row of kH of the hourglass mode that does not depend on xi_m (m = 0, 1, 2): eta*zeta,
+// zeta*xi, xi*eta; row 3 is xi*eta*zeta.
+constexpr int kModeWithout[3] = {1, 2, 0};
+
+// Assumed-strain stabilisation (docs/theory.md section 3). ql[4][3]: the hourglass amplitudes
+// in the element axes, ia: 1/a_k, V: volume, mu, lam: current Lame moduli, nub = nu/(1-nu).
+// Returns the hourglass energy and sets Ql = dE/dql.
+inline double assumed_strain_hourglass(const double (*ql)[3], const double* ia, double V, double mu,
+                                       double lam, double nub, double (*Ql)[3]) {
+  double E = 0;
+  const double c = V / 3.0;  // integral of xi_l^2 dV
+  for (int m = 0; m < 4; ++m) Ql[m][0] = Ql[m][1] = Ql[m][2] = 0.0;
+  for (int l = 0; l < 3; ++l) {
+    const int k = (l + 1) % 3, j = (l + 2) % 3;
+    const int mk = kModeWithout[k], mj = kModeWithout[j];
+    // strain linear in xi_l: normal terms of the two bending modes, the Poisson term
+    // e_ll = -nub (e_kk + e_jj) (no e_ll from the nodes), the shear g = 2 e_kj of the twist
+    // modes; the shears e_kl, e_jl (parasitic in bending) are left out
+    const double ekk = ql[mj][k] * ia[k], ejj = ql[mk][j] * ia[j];
+    const double ell = -nub * (ekk + ejj);
+    const double g = ql[mk][k] * ia[j] + ql[mj][j] * ia[k];
+    const double tr = ekk + ejj + ell;
+    const double skk = lam * tr + 2 * mu * ekk, sjj = lam * tr + 2 * mu * ejj,
+                 sll = lam * tr + 2 * mu * ell;
+    E += 0.5 * c * (skk * ekk + sjj * ejj + sll * ell + mu * g * g);
+    Ql[mj][k] += c * (skk - nub * sll) * ia[k];
+    Ql[mk][j] += c * (sjj - nub * sll) * ia[j];
+    Ql[mk][k] += c * mu * g * ia[j];
+    Ql[mj][j] += c * mu * g * ia[k];
+  }
+  // xi*eta*zeta mode: bilinear normal strains, deviatoric energy only (no volumetric locking):
+  // mu int |dev e|^2 dV = mu (2/3) (V/9) sum_k (q_k / a_k)^2
+  const double c4 = mu * V * 2.0 / 27.0;
+  for (int k = 0; k < 3; ++k) {
+    const double e4 = ql[3][k] * ia[k];
+    E += c4 * e4 * e4;
+    Ql[3][k] = 2 * c4 * e4 * ia[k];
+  }
+  return E;
+}
+
+}  // namespace
+
+template <bool kAssumedStrain, class Mat>
 ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, const double* v,
                                                double* f, bool energies) const {
   ElementStepResult r;
@@ -229,16 +297,80 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
       for (int i = 0; i < 3; ++i)
         fe[a][i] = P[3 * i] * B[3 * a] + P[3 * i + 1] * B[3 * a + 1] + P[3 * i + 2] * B[3 * a + 2];
     const double* g = &gamma_[32 * size_t(e)];
-    const double kap = kappa_[e];
     double ehg = 0;
-    for (int m = 0; m < 4; ++m) {
-      double h[3] = {};
+    if constexpr (kAssumedStrain) {
+      // co-rotational: T = R R0 maps the element axes to the current axes (F = R U)
+      double R[9], T[9], q[4][3] = {}, ql[4][3], Ql[4][3];
+      t3::polar_rotation(F, R);
+      const double* fr = &frame_[12 * size_t(e)];
+      t3::mul(R, fr, T);
+      for (int m = 0; m < 4; ++m)
+        for (int a = 0; a < 8; ++a)
+          for (int i = 0; i < 3; ++i) q[m][i] += g[8 * m + a] * ue[a][i];
+      for (int m = 0; m < 4; ++m)
+        for (int k = 0; k < 3; ++k)
+          ql[m][k] = T[k] * q[m][0] + T[3 + k] * q[m][1] + T[6 + k] * q[m][2];
+      // E_hg = G_t(F) Ehat(ql): Ehat at unit shear modulus with the small-strain nu of the
+      // material (lambda / mu and nubar fixed), G_t the current shear modulus
+      double dG[9];
+      const double G = mat.shear_tangent(F, C, J, Jm23, dG);
+      const double Ehat = assumed_strain_hourglass(ql, fr + 9, V, 1.0, lam_mu_, nubar_, Ql);
+      ehg = G * Ehat;
+      for (int m = 0; m < 4; ++m)
+        for (int k = 0; k < 3; ++k) Ql[m][k] *= G;
+      // the variation of R: dE = sum_m Ql_m . T^T dq_m + M . w with R^T dR = skew(w),
+      // M = sum_m (R0 Ql_m) x (R^T q_m), and w = Y^-1 axial(R^T dF - dF^T R), Y = tr(U) I - U,
+      // U = R^T F; so the second term is (R skew(Y^-1 M)) : dF, a stress on B (theory.md 3)
+      double M[3] = {};
+      for (int m = 0; m < 4; ++m) {
+        double Pm[3], pm[3];
+        for (int i = 0; i < 3; ++i) {
+          Pm[i] = fr[3 * i] * Ql[m][0] + fr[3 * i + 1] * Ql[m][1] + fr[3 * i + 2] * Ql[m][2];
+          pm[i] = fr[3 * i] * ql[m][0] + fr[3 * i + 1] * ql[m][1] + fr[3 * i + 2] * ql[m][2];
+        }
+        M[0] += Pm[1] * pm[2] - Pm[2] * pm[1];
+        M[1] += Pm[2] * pm[0] - Pm[0] * pm[2];
+        M[2] += Pm[0] * pm[1] - Pm[1] * pm[0];
+      }
+      double U[9], Y[9], Yc[9];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          U[3 * i + j] = R[i] * F[j] + R[3 + i] * F[3 + j] + R[6 + i] * F[6 + j];
+      const double trU = U[0] + U[4] + U[8];
+      for (int k = 0; k < 9; ++k)
+        Y[k] = (k % 4 == 0 ? trU : 0.0) - 0.5 * (U[k] + U[3 * (k % 3) + k / 3]);
+      t3::cof(Y, Yc);  // Y symmetric: Y^-1 = cof(Y) / det Y
+      const double dY = Y[0] * Yc[0] + Y[1] * Yc[1] + Y[2] * Yc[2];
+      double w[3];
+      for (int i = 0; i < 3; ++i)
+        w[i] = (Yc[3 * i] * M[0] + Yc[3 * i + 1] * M[1] + Yc[3 * i + 2] * M[2]) / dY;
+      const double W[9] = {0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0};
+      double Z[9];
+      t3::mul(R, W, Z);
+      for (int k = 0; k < 9; ++k) Z[k] += Ehat * dG[k];  // the variation of G_t(F)
       for (int a = 0; a < 8; ++a)
-        for (int i = 0; i < 3; ++i) h[i] += g[8 * m + a] * ue[a][i];
-      ehg += h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
-      for (int i = 0; i < 3; ++i) h[i] *= kap;
-      for (int a = 0; a < 8; ++a)
-        for (int i = 0; i < 3; ++i) fe[a][i] += g[8 * m + a] * h[i];
+        for (int i = 0; i < 3; ++i)
+          fe[a][i] +=
+              Z[3 * i] * B[3 * a] + Z[3 * i + 1] * B[3 * a + 1] + Z[3 * i + 2] * B[3 * a + 2];
+      for (int m = 0; m < 4; ++m) {
+        double h[3];
+        for (int i = 0; i < 3; ++i)
+          h[i] = T[3 * i] * Ql[m][0] + T[3 * i + 1] * Ql[m][1] + T[3 * i + 2] * Ql[m][2];
+        for (int a = 0; a < 8; ++a)
+          for (int i = 0; i < 3; ++i) fe[a][i] += g[8 * m + a] * h[i];
+      }
+    } else {
+      const double kap = kappa_[e];
+      for (int m = 0; m < 4; ++m) {
+        double h[3] = {};
+        for (int a = 0; a < 8; ++a)
+          for (int i = 0; i < 3; ++i) h[i] += g[8 * m + a] * ue[a][i];
+        ehg += h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
+        for (int i = 0; i < 3; ++i) h[i] *= kap;
+        for (int a = 0; a < 8; ++a)
+          for (int i = 0; i < 3; ++i) fe[a][i] += g[8 * m + a] * h[i];
+      }
+      ehg *= 0.5 * kap;
     }
     for (int a = 0; a < 8; ++a) {
       double* p = f + 3 * c[a];
@@ -251,7 +383,7 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
         r.strain_energy += V * (mat.energy_iso(F, Jm23) + mat.U(J));
       else
         r.strain_energy += V * mat.energy(F);
-      r.hourglass_energy += 0.5 * kap * ehg;
+      r.hourglass_energy += ehg;
     }
   }
   return r;
@@ -344,7 +476,8 @@ ElementStepResult ElementBlock::full_forces(const Mat& mat, const double* u, con
           const double pr = mat.dU(Jg[p]);
           for (int k = 0; k < 9; ++k) Pe[p][k] += pr * Cg[p][k];
         }
-        if (energies) r.strain_energy += w * (mat.energy_iso(Fg[p], Jm23) + (fbar ? 0.0 : mat.U(Jg[p])));
+        if (energies)
+          r.strain_energy += w * (mat.energy_iso(Fg[p], Jm23) + (fbar ? 0.0 : mat.U(Jg[p])));
       }
       if (fbar) {
         S = mat.dU(Jbar) * Jbar * V0_[e];
@@ -404,7 +537,9 @@ ElementStepResult ElementBlock::internal_forces(const double* u, const double* v
       [&](const auto& m) {
         switch (params_.formulation) {
           case Formulation::Reduced:
-            return reduced_forces(m, u, v, f, energies);
+            return reduced_forces<false>(m, u, v, f, energies);
+          case Formulation::AssumedStrain:
+            return reduced_forces<true>(m, u, v, f, energies);
           case Formulation::Full:
             return full_forces(m, u, v, f, energies, false);
           case Formulation::Fbar:
@@ -439,7 +574,8 @@ void ElementBlock::element_fields(const double* u, double* stress6, double* ener
             }
             W += w * mat.energy(F);
           };
-          if (params_.formulation == Formulation::Reduced) {
+          if (params_.formulation == Formulation::Reduced ||
+              params_.formulation == Formulation::AssumedStrain) {
             const double* B = &B0_[24 * size_t(e)];
             double F[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
             for (int a = 0; a < 8; ++a)

@@ -14,7 +14,10 @@
 
 namespace grip {
 
-enum class Formulation { Reduced, Full, Fbar };
+/// Reduced: 1 point + Flanagan-Belytschko stiffness hourglass control (user coefficient);
+/// AssumedStrain: 1 point + co-rotational assumed-strain stabilisation from the material's
+/// current moduli (docs/theory.md section 3); Full: 2x2x2 Gauss; Fbar: 2x2x2 with F-bar.
+enum class Formulation { Reduced, Full, Fbar, AssumedStrain };
 
 struct ElementParams {
   Formulation formulation = Formulation::Reduced;
@@ -73,7 +76,7 @@ class ElementBlock {
   const std::vector<double>& volumes() const { return V0_; }
 
  private:
-  template <class Mat>
+  template <bool kAssumedStrain, class Mat>
   ElementStepResult reduced_forces(const Mat& m, const double* u, const double* v, double* f,
                                    bool energies) const;
   template <class Mat>
@@ -83,13 +86,15 @@ class ElementBlock {
   std::vector<std::array<int, 8>> conn_;
   Material material_;
   ElementParams params_;
-  double G0_;                         ///< small-strain shear modulus (hourglass stiffness)
-  std::vector<double> rho_;           ///< [e] density (mass scaling may raise it)
-  std::vector<double> V0_;            ///< [e] reference volume
-  std::vector<double> B0_;            ///< [e][8][3] volume-averaged shape-function gradients (FB)
-  std::vector<double> gamma_;         ///< [e][4][8] FB hourglass shape vectors (reduced only)
-  std::vector<double> kappa_;         ///< [e] hourglass stiffness (reduced only)
-  std::vector<double> Mc_;            ///< [e][9] J0(centre)^-T, for the characteristic length
+  double G0_;                      ///< small-strain shear modulus (hourglass stiffness)
+  double lam_mu_ = 0, nubar_ = 0;  ///< assumed_strain: lambda / mu and nu / (1 - nu), small strain
+  std::vector<double> rho_;        ///< [e] density (mass scaling may raise it)
+  std::vector<double> V0_;         ///< [e] reference volume
+  std::vector<double> B0_;         ///< [e][8][3] volume-averaged shape-function gradients (FB)
+  std::vector<double> gamma_;      ///< [e][4][8] FB hourglass shape vectors (reduced only)
+  std::vector<double> kappa_;      ///< [e] hourglass stiffness (reduced only)
+  std::vector<double> frame_;      ///< [e][12] element axes R0 (9), 1/a_k (3), assumed_strain
+  std::vector<double> Mc_;         ///< [e][9] J0(centre)^-T, for the characteristic length
   std::vector<double> mass_weights_;  ///< [e][8] integral of N_a over the reference element
   std::vector<double> gp_;  ///< [e][8][10] per Gauss point J0^-1 (9) and w det J0 (full/fbar)
 };

@@ -6,6 +6,8 @@
 //   wave_moduli(F)   tangent bulk and shear moduli (K_t, G_t) for the dilatational wave speed
 //                    c_d = sqrt((K_t + 4/3 G_t) / rho) of the stable step
 //   shear_modulus()  small-strain shear modulus (hourglass stiffness, penalty estimates)
+//   shear_tangent(F, C, J, Jm23, dG)  current shear modulus G_t (as in wave_moduli) and its
+//                    gradient dG_t/dF (the assumed-strain stabilisation's energy G_t E(q))
 // Holzapfel, Nonlinear Solid Mechanics (2000), sections 6.4-6.5 for the isochoric split.
 #include <algorithm>
 #include <cmath>
@@ -48,6 +50,10 @@ struct LinearElastic {
   void wave_moduli(const double* F, double J, double, double& K_t, double& G_t) const {
     wave_moduli(F, J, K_t, G_t);
   }
+  double shear_tangent(const double*, const double*, double, double, double* dG) const {
+    for (int k = 0; k < 9; ++k) dG[k] = 0.0;
+    return mu();
+  }
 };
 
 /// Compressible neo-Hookean: W = C10 (J^-2/3 I1 - 3) + K/2 (J - 1)^2, with
@@ -87,6 +93,12 @@ struct NeoHookean {
   }
   void wave_moduli(const double* F, double J, double& K_t, double& G_t) const {
     wave_moduli(F, J, 1.0 / std::cbrt(J * J), K_t, G_t);
+  }
+  /// G_t = (2 C10 / 3) I1 J^-5/3; dG_t/dF = (2 C10 / 3) J^-5/3 (2 F - 5/3 I1 F^-T)
+  double shear_tangent(const double* F, const double* C, double J, double Jm23, double* dG) const {
+    const double I1 = t3::ddot(F, F), a = 2 * C10 / 3 * Jm23 / J;
+    for (int k = 0; k < 9; ++k) dG[k] = a * (2 * F[k] - 5.0 / 3.0 * I1 * C[k] / J);
+    return a * I1;
   }
 };
 
@@ -135,6 +147,20 @@ struct MooneyRivlin {
   }
   void wave_moduli(const double* F, double J, double& K_t, double& G_t) const {
     wave_moduli(F, J, 1.0 / std::cbrt(J * J), K_t, G_t);
+  }
+  /// G_t = (2/3)(C10 I1 J^-5/3 + C01 I2 J^-7/3), dI1/dF = 2 F, dI2/dF = 2 (I1 F - b F)
+  double shear_tangent(const double* F, const double* C, double J, double Jm23, double* dG) const {
+    double b[9], bF[9];
+    t3::mul_bt(F, F, b);
+    t3::mul(b, F, bF);
+    const double I1 = t3::trace(b);
+    const double I2 = 0.5 * (I1 * I1 - t3::ddot(b, b));
+    const double a = 2 * C10 / 3 * Jm23 / J, d = 2 * C01 / 3 * Jm23 * Jm23 / J;
+    const double G = a * I1 + d * I2;
+    // d(J^-n) = -n J^-n F^-T, F^-T = C / J: the J terms give -(5/3 a I1 + 7/3 d I2) C / J
+    const double cj = -(5.0 / 3.0 * a * I1 + 7.0 / 3.0 * d * I2) / J;
+    for (int k = 0; k < 9; ++k) dG[k] = 2 * a * F[k] + 2 * d * (I1 * F[k] - bF[k]) + cj * C[k];
+    return G;
   }
 };
 

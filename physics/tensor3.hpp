@@ -48,6 +48,27 @@ inline double trace(const double* A) {
   return A[0] + A[4] + A[8];
 }
 
+/// Rotation R of the polar decomposition A = R U (det A > 0): Newton's iteration
+/// R <- (z R + R^-T / z) / 2 with the determinant scaling z = |det R|^(-1/3) (Higham 1986) on the
+/// first two iterations, to a change below 1e-11 (quadratic convergence: R is then orthogonal to
+/// rounding). A rotation is returned after one iteration. No allocation.
+inline void polar_rotation(const double* A, double* R) {
+  double C[9];
+  for (int k = 0; k < 9; ++k) R[k] = A[k];
+  for (int it = 0; it < 30; ++it) {
+    cof(R, C);
+    const double d = R[0] * C[0] + R[1] * C[1] + R[2] * C[2];
+    const double z = it < 2 ? 1.0 / std::cbrt(std::abs(d)) : 1.0;
+    double change = 0;
+    for (int k = 0; k < 9; ++k) {
+      const double r = 0.5 * (z * R[k] + C[k] / (z * d));  // R^-T = cof(R) / det R
+      change += (r - R[k]) * (r - R[k]);
+      R[k] = r;
+    }
+    if (change < 1e-22) break;
+  }
+}
+
 /// Symmetric part in Voigt-like order xx yy zz xy yz xz (the order of the stress output).
 inline void sym6(const double* A, double* s) {
   s[0] = A[0];

@@ -26,9 +26,10 @@ namespace {
 ElementParams element_params(const Json& el, double density) {
   ElementParams p;
   const std::string form = el.at("formulation");
-  p.formulation = form == "reduced" ? Formulation::Reduced
-                  : form == "full"  ? Formulation::Full
-                                    : Formulation::Fbar;
+  p.formulation = form == "reduced"          ? Formulation::Reduced
+                  : form == "full"           ? Formulation::Full
+                  : form == "assumed_strain" ? Formulation::AssumedStrain
+                                             : Formulation::Fbar;
   p.density = density;
   p.hourglass_stiffness = el.at("hourglass_stiffness");
   p.bv_linear = el.at("bulk_viscosity_linear");

@@ -75,8 +75,10 @@ SchemaNode element_schema() {
   SchemaNode e = map_node("Hex8 formulation, hourglass control and bulk viscosity.");
   e.add("formulation",
         enum_node("`reduced`: 1-point with Flanagan-Belytschko hourglass control (C3D8R); "
-                  "`full`: 2x2x2 Gauss; `fbar`: 2x2x2 with F-bar (near-incompressible rubber).",
-                  {"reduced", "full", "fbar"}, "reduced"));
+                  "`full`: 2x2x2 Gauss; `fbar`: 2x2x2 with F-bar (near-incompressible rubber); "
+                  "`assumed_strain`: 1-point with co-rotational assumed-strain stabilisation from "
+                  "the material's current moduli (Belytschko-Bindeman ASQBI; no coefficient).",
+                  {"reduced", "full", "fbar", "assumed_strain"}, "reduced"));
   e.add("hourglass_stiffness",
         real_node("reduced: Flanagan-Belytschko stiffness coefficient (as LS-DYNA's QM for "
                   "IHQ=4; 0.03-0.1 usual).",

@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "app/simulation.hpp"
@@ -39,16 +40,16 @@ namespace {
 
 constexpr double kSize = 0.01, kP0 = 0.1e6, kRamp = 0.05e-3, kEnd = 7.5e-3;
 
-grip::Json vibration_scene() {
+grip::Json vibration_scene(const std::string& formulation) {
   grip::Json s;
   s["title"] = "undamped vibration of a loaded neo-Hookean block";
   s["mesh"] = {{"generator", "box"}, {"size", {kSize, kSize, kSize}}, {"cells", {4, 4, 4}}};
   s["material"] = {
       {"model", "neo_hookean"}, {"density", 1100.0}, {"C10", 0.5e6}, {"bulk_modulus", 50e6}};
-  s["element"] = {{"formulation", "reduced"},
-                  {"hourglass_stiffness", 0.03},
+  s["element"] = {{"formulation", formulation},
                   {"bulk_viscosity_linear", 0.0},
                   {"bulk_viscosity_quadratic", 0.0}};
+  if (formulation == "reduced") s["element"]["hourglass_stiffness"] = 0.03;
   s["damping"] = {{"mass_proportional", 0.0}};
   s["constraints"]["base"] = {
       {"nodes", "bottom"}, {"type", "displacement"}, {"component", "all"}, {"value", 0.0}};
@@ -61,10 +62,10 @@ grip::Json vibration_scene() {
   return s;
 }
 
-TEST(EnergyFreeVibration, UndampedLoadedBlockConservesEnergy) {
+void check_free_vibration(const std::string& formulation, const std::string& label) {
   grip::RunOptions o;
   o.write_files = false;
-  const grip::RunResult res = grip::run_scene(grip::resolve_scene(vibration_scene()), o);
+  const grip::RunResult res = grip::run_scene(grip::resolve_scene(vibration_scene(formulation)), o);
   const int it = res.column("time"), iW = res.column("external_work"),
             iE = res.column("energy_error"), iK = res.column("kinetic_energy"),
             iU = res.column("internal_energy"), iD = res.column("viscous_dissipation"),
@@ -111,7 +112,7 @@ TEST(EnergyFreeVibration, UndampedLoadedBlockConservesEnergy) {
       last[iK], last[iU], last[iW], err_max, 1e3 * t_worst, res.max_energy_error);
   EXPECT_LT(err_max, 5e-3);
   EXPECT_LT(res.max_energy_error, 5e-3);
-  const char* fv = "free vibration of a neo-Hookean block, no damping";
+  const std::string fv = "free vibration of a neo-Hookean block, no damping" + label;
   grip::test::record(fv, "max energy error from step 100", err_max, 5e-3)
       .note("dt_safety 0.5; O(dt^2) in the high modes");
   grip::test::record(fv, "periods covered", periods, 9.5).check("ge");
@@ -120,6 +121,26 @@ TEST(EnergyFreeVibration, UndampedLoadedBlockConservesEnergy) {
   for (const auto& r : res.history)
     if (r[it] > kRamp) kmax = std::max(kmax, r[iK]);
   EXPECT_GT(kmax, 0.2 * last[iW]);
+  if (formulation == "assumed_strain") {
+    // the stabilisation is engaged: its energy is reported and not negligible
+    double hg_max = 0;
+    const int iH = res.column("hourglass_energy");
+    for (const auto& r : res.history) hg_max = std::max(hg_max, r[iH] / std::max(r[iU], 1e-300));
+    std::printf("  largest hourglass / internal energy %.3g\n", hg_max);
+    EXPECT_GT(hg_max, 1e-3);
+    grip::test::record(fv, "largest hourglass / internal energy", hg_max, NAN).info();
+  }
+}
+
+TEST(EnergyFreeVibration, UndampedLoadedBlockConservesEnergy) {
+  check_free_vibration("reduced", "");
+}
+
+// The same block with the assumed-strain element: its stabilisation uses the current shear
+// modulus of the element (an energy that is not exactly a potential) and the co-rotation R of
+// the element (held fixed in the force), so the energy balance checks both; same 0.5 %.
+TEST(EnergyFreeVibration, AssumedStrainBlockConservesEnergy) {
+  check_free_vibration("assumed_strain", ", assumed_strain");
 }
 
 }  // namespace

@@ -9,7 +9,8 @@
 // A hex8 formulation passes the patch test when this field is reproduced exactly: the stress
 // of every element is the constant one and the internal force at every interior node (the
 // residual, all nodes being prescribed) vanishes. Checked for Reduced (with its FB hourglass
-// control, which must not see a linear field), Full and Fbar, at zero velocity so that bulk
+// control, which must not see a linear field), Full, Fbar and AssumedStrain (whose co-rotational
+// assumed-strain stabilisation must not see it either), at zero velocity so that bulk
 // viscosity (proportional to tr D) plays no part.
 //
 // Note on Fbar (found with this test, reported, library not changed): the F-bar kernel uses the
@@ -45,7 +46,10 @@
 namespace {
 
 const char* form_name(grip::Formulation f) {
-  return f == grip::Formulation::Reduced ? "reduced" : f == grip::Formulation::Full ? "full" : "fbar";
+  return f == grip::Formulation::Reduced         ? "reduced"
+         : f == grip::Formulation::Full          ? "full"
+         : f == grip::Formulation::AssumedStrain ? "assumed_strain"
+                                                 : "fbar";
 }
 
 constexpr double kE = 1.0e6, kNu = 0.25;
@@ -250,7 +254,8 @@ TEST(MacNealHarder, AffineMeshInteriorEquilibriumAllFormulations) {
   std::vector<bool> boundary(mesh.num_nodes(), false);
   for (const char* s : {"bottom", "top", "sides"})
     for (int i : mesh.node_sets.at(s)) boundary[i] = true;
-  for (auto form : {grip::Formulation::Reduced, grip::Formulation::Full, grip::Formulation::Fbar}) {
+  for (auto form : {grip::Formulation::Reduced, grip::Formulation::Full, grip::Formulation::Fbar,
+                    grip::Formulation::AssumedStrain}) {
     grip::ElementParams p;
     p.formulation = form;
     const grip::ElementBlock block(mesh.hex, mesh.x0.data(), grip::LinearElastic{kE, kNu}, p);
@@ -281,13 +286,16 @@ TEST(MacNealHarder, AffineMeshInteriorEquilibriumAllFormulations) {
 
 INSTANTIATE_TEST_SUITE_P(Hex8, Formulations,
                          ::testing::Values(grip::Formulation::Reduced, grip::Formulation::Full,
-                                           grip::Formulation::Fbar),
+                                           grip::Formulation::Fbar,
+                                           grip::Formulation::AssumedStrain),
                          [](const auto& param_info) {
                            switch (param_info.param) {
                              case grip::Formulation::Reduced:
                                return std::string("Reduced");
                              case grip::Formulation::Full:
                                return std::string("Full");
+                             case grip::Formulation::AssumedStrain:
+                               return std::string("AssumedStrain");
                              default:
                                return std::string("Fbar");
                            }

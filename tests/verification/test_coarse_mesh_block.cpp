@@ -1,0 +1,77 @@
+// Coarse-mesh accuracy in compression: a 10 mm neo-Hookean cube (C10 = 0.5 MPa, K = 50 MPa, the
+// tread rubber of the examples), bonded at `bottom` (all components), pressed by a follower
+// pressure p = 0.05 MPa on `top` (smooth step, then held; mass-proportional damping settles it),
+// meshed 4^3 and 8^3 with the four hex8 formulations.
+//
+// Measured: the compliance displacement u_c = 2 IE / (p A) at rest (IE: strain + hourglass
+// energy; u_c is the mean top displacement of a linear response, ~2 % of the height here), an
+// energy norm that every formulation converges in. Reference: its converged value, from
+// Richardson extrapolation of the fbar and full results on 16^3 and 32^3 (second order), computed
+// once with this scene and stated below (the 32^3 runs take minutes):
+//   build/grip run SCENE --set scene.mesh.cells=[n,n,n] --set scene.element.formulation=F
+// with SCENE the scene of block_scene() (also inputs/verification/bonded_block.yaml), reading
+// internal_energy from the last row of history.csv.
+// Requirement: the assumed_strain element within 2 % of the converged value at 4^3.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "app/simulation.hpp"
+#include "tests/support/record.hpp"
+
+namespace {
+
+constexpr double kSize = 0.01, kP = 0.05e6;
+// converged compliance displacement (m): see the file comment
+constexpr double kConverged = 1.54959e-4;
+
+grip::Json block_scene(const std::string& form, int n) {
+  grip::Json s;
+  s["title"] = "bonded rubber block under a follower pressure";
+  s["mesh"] = {{"generator", "box"}, {"size", {kSize, kSize, kSize}}, {"cells", {n, n, n}}};
+  s["material"] = {
+      {"model", "neo_hookean"}, {"density", 1100.0}, {"C10", 0.5e6}, {"bulk_modulus", 50e6}};
+  s["element"] = {{"formulation", form}};
+  // fundamental period ~0.74 ms; ramp 1 ms, alpha = 1e4 1/s (~0.6 of critical), hold 3 ms
+  s["damping"] = {{"mass_proportional", 1.0e4}};
+  s["constraints"]["base"] = {
+      {"nodes", "bottom"}, {"type", "displacement"}, {"component", "all"}, {"value", 0.0}};
+  s["loads"]["push"] = {{"surface", "top"},
+                        {"type", "pressure"},
+                        {"value", kP},
+                        {"amplitude", {{"type", "smooth_step"}, {"start", 0.0}, {"end", 1e-3}}}};
+  s["time"] = {{"end", 4e-3}};
+  return s;
+}
+
+TEST(CoarseMeshBlock, BondedBlockUnderPressure) {
+  for (int n : {4, 8})
+    for (const char* form : {"reduced", "assumed_strain", "full", "fbar"}) {
+      grip::RunOptions o;
+      o.write_files = false;
+      const grip::RunResult res = grip::run_scene(grip::resolve_scene(block_scene(form, n)), o);
+      const double ie = res.final_value("internal_energy"), ke = res.final_value("kinetic_energy");
+      const double uc = 2 * ie / (kP * kSize * kSize);
+      const double hg = res.final_value("hourglass_energy") / ie;
+      std::printf("  %d^3, %s: u_c = %.6g mm (%.4f of converged), hourglass share %.3g, "
+                  "KE/IE %.2g (%.2f s)\n",
+                  n, form, 1e3 * uc, uc / kConverged, hg, ke / ie, res.wall_time_s);
+      EXPECT_LT(ke, 1e-6 * ie);
+      const std::string cs = std::string("bonded block under pressure, ") + form;
+      if (n == 4 && std::string(form) == "assumed_strain") {
+        EXPECT_NEAR(uc / kConverged, 1.0, 0.02);
+        grip::test::record(cs, "u_c / converged - 1", uc / kConverged - 1, 0.02)
+            .level("cells per edge", n)
+            .note("the required 2 %");
+      } else {
+        grip::test::record(cs, "u_c / converged - 1", uc / kConverged - 1, NAN)
+            .info()
+            .level("cells per edge", n);
+      }
+      grip::test::record(cs, "hourglass / internal energy", hg, NAN).info().level("cells per edge", n);
+    }
+}
+
+}  // namespace
