@@ -2,7 +2,7 @@
 add_library(grip_app simulation.cpp checkpoint.cpp parts.cpp constraints.cpp rigid_body.cpp loads.cpp
                      contact_setup.cpp energy_ledger.cpp frame_output.cpp watchdogs.cpp
                      stop_signal.cpp thermal_coupling.cpp study.cpp convergence.cpp
-                     probes.cpp exact_times.cpp)
+                     probes.cpp exact_times.cpp membranes.cpp)
 target_include_directories(grip_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grip_app PUBLIC grip_core grip_physics grip_contact grip_thermal)
 target_compile_options(grip_app PRIVATE ${GRIP_WARNINGS})

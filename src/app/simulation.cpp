@@ -190,6 +190,8 @@ void Simulation::assemble() {
   ex_ = std::make_unique<NodeExchange>(lm_, opt_.serial);
   // one element block per part (the mesh's connectivity moves into them)
   block_ = std::make_unique<ElementParts>(scene_, mesh_, lm_);
+  if (!scene_.at("membranes").empty())
+    membranes_ = std::make_unique<Membranes>(scene_.at("membranes"), mesh_, lm_);
 
   const int n = lm_.num_local();
   nf_.num_local = n;
@@ -258,8 +260,17 @@ void Simulation::assemble_mass() {
   }
   block_->add_lumped_mass(nf_.mass.data());
   block_->release_setup_data();
+  if (membranes_) membranes_->add_lumped_mass(nf_.mass.data());
   ex_->sum_to_owned(nf_.mass.data(), 1);
   ex_->owned_to_ghosts(nf_.mass.data(), 1);
+  if (membranes_) {
+    // the cords' step with the assembled masses: rubber and membrane mass at the nodes
+    std::vector<double> rows(3 * size_t(nf_.num_local), 0.0);
+    membranes_->add_stiffness_row_sums(rows.data());
+    ex_->sum_to_owned(rows.data(), 3);
+    dt_membrane_ = membranes_->stable_step(rows.data(), nf_.mass.data(), nf_.num_owned);
+    ex_->min(&dt_membrane_, 1);
+  }
   const int n = nf_.num_local;
   nf_.inv_mass.resize(n);
   for (int i = 0; i < n; ++i) nf_.inv_mass[i] = nf_.mass[i] > 0 ? 1.0 / nf_.mass[i] : 0.0;
@@ -271,6 +282,8 @@ void Simulation::compute_forces(bool energies) {
   std::fill(nf_.f.begin(), nf_.f.end(), 0.0);
   t_elements_.start();
   elem_ = block_->internal_forces(nf_.u.data(), nf_.v.data(), nf_.f.data(), energies);
+  if (membranes_)
+    membrane_energy_ = membranes_->add_forces(lm_.x0.data(), nf_.u.data(), nf_.f.data(), energies);
   t_elements_.stop();
   if (!loads_.empty()) {
     std::fill(f_ext_.begin(), f_ext_.end(), 0.0);
@@ -319,7 +332,7 @@ void Simulation::compute_forces(bool energies) {
 
 // The stable step of the elements (and of the penalty springs), over all ranks.
 double Simulation::stable_step() {
-  double dts[1] = {elem_.dt_min};
+  double dts[1] = {std::min(elem_.dt_min, dt_membrane_)};
   ex_->min(dts, 1);
   // each pair's penalty springs on top of the step so far (conservative for a node in two)
   for (const auto& p : pairs_) {
@@ -411,7 +424,7 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
   const int n_own = lm_.num_owned;
   const double w_prev = st.dt_prev + st.dt_next > 0 ? st.dt_prev / (st.dt_prev + st.dt_next) : 0.0;
   // v(n) interpolated between the half steps; kinetic energy of owned nodes + plate masses
-  double e[3] = {0, elem_.strain_energy, elem_.hourglass_energy};
+  double e[3] = {0, elem_.strain_energy + membrane_energy_, elem_.hourglass_energy};
   for (int i = 0; i < n_own; ++i)
     for (int d = 0; d < 3; ++d) {
       const double vn = nf_.v_prev[3 * i + d] + w_prev * (nf_.v[3 * i + d] - nf_.v_prev[3 * i + d]);
@@ -487,6 +500,11 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
                              st.dt_next,
                              double(ls_.step)};
   row.insert(row.end(), part_energy.begin(), part_energy.end());
+  if (membranes_) {
+    std::vector<double> me = membranes_->energy();
+    ex_->sum(me.data(), static_cast<int>(me.size()));
+    row.insert(row.end(), me.begin(), me.end());
+  }
   if (named_pairs_) {
     // per pair: normal force, friction force x y z, mu_eff, contact area, max pressure,
     // frictional dissipation (the pair's nodes' accumulated energy)
@@ -651,6 +669,8 @@ void Simulation::history_columns() {
   res_.columns = history_base_columns();
   if (block_->named())
     for (const auto& p : block_->parts()) res_.columns.push_back("internal_energy_" + p.name);
+  if (membranes_)
+    for (const auto& m : membranes_->entries()) res_.columns.push_back("membrane_energy_" + m.name);
   if (named_pairs_)
     for (const auto& p : pairs_)
       for (const char* c :

@@ -20,6 +20,7 @@
 #include "app/exact_times.hpp"
 #include "app/frame_output.hpp"
 #include "app/loads.hpp"
+#include "app/membranes.hpp"
 #include "app/parts.hpp"
 #include "app/probes.hpp"
 #include "app/rigid_body.hpp"
@@ -128,6 +129,9 @@ class Simulation {
   LocalMesh lm_;
   std::unique_ptr<NodeExchange> ex_;
   std::unique_ptr<ElementParts> block_;
+  std::unique_ptr<Membranes> membranes_;  ///< cord layers; null without scene.membranes
+  double dt_membrane_ = 1e300;            ///< their stable step (all ranks), before the safety
+  double membrane_energy_ = 0;            ///< their stored energy, this rank's share
   NodalFields nf_;
   std::vector<std::unique_ptr<Constraint>> constraints_;
   std::vector<std::unique_ptr<Load>> loads_;

@@ -99,6 +99,15 @@ std::vector<std::string> ignored_keys(const Json& s) {
       check_choice(b.at("spin"), p + ".spin", "type", "prescribed", {"amplitude"},
                    {{"prescribed", {"angular_velocity"}}, {"free", {"inertia", "torque"}}}, out);
   });
+  each("membranes", [&](const Json& m, const std::string& p) {
+    if (!m.is_object()) return;
+    if (m.contains("axis") && m.contains("direction"))
+      out.push_back(fmt::format(
+          "{}.direction: ignored with {}.axis given (the reference direction is circumferential)",
+          p, p));
+    if (m.contains("axis_point") && !m.contains("axis"))
+      out.push_back(fmt::format("{}.axis_point: ignored without {}.axis", p, p));
+  });
   if (s.contains("initial_velocity"))
     check_choice(s.at("initial_velocity"), "scene.initial_velocity", "type", "none", {},
                  {{"none", {}}, {"rotation", {"axis", "point", "angular_velocity", "velocity"}}},

@@ -174,6 +174,51 @@ SchemaNode rigid_body_schema() {
   return b;
 }
 
+SchemaNode membrane_schema() {
+  SchemaNode m = map_node(
+      "Quad membrane elements on a surface of the mesh, sharing its nodes, carrying cord layers "
+      "(rebar: as the steel belts and body ply of a tire). The membrane has no in-plane "
+      "stiffness but its cords'; each layer is a sheet of parallel cords, total Lagrangian (Green "
+      "strain of the cords, objective under any rotation).");
+  m.add("surface", string_node("Surface of the mesh the membrane lies on (internal surfaces "
+                               "allowed).")
+                       .must());
+  m.add("mass_per_area", real_node("Mass of the membrane per unit area, lumped to its nodes.", 0.0)
+                             .non_negative()
+                             .units("kg/m^2"));
+  m.add("direction",
+        real_list_node("Reference direction: a cord at angle 0 runs along this vector projected "
+                       "onto the surface (ignored when `axis` is given).",
+                       std::vector<double>{1.0, 0.0, 0.0})
+            .size(3));
+  m.add("axis", real_list_node("When given, the reference direction at a point X of the surface "
+                               "is the circumferential direction axis x (X - axis_point) of a "
+                               "surface of revolution about this axis (a tire).")
+                    .size(3));
+  m.add(
+      "axis_point",
+      real_list_node("A point of `axis`.", std::vector<double>{0.0, 0.0, 0.0}).size(3).units("m"));
+  SchemaNode l = map_node("A layer of parallel cords.");
+  l.add("stiffness", real_node("Cord stiffness per unit width EA/s (axial stiffness of one cord "
+                               "over the cord spacing).")
+                         .must()
+                         .positive()
+                         .units("N/m"));
+  l.add("angle", real_node("Cord angle to the reference direction, in the tangent plane "
+                           "(positive from the reference direction towards normal x direction, "
+                           "the normal of the surface's faces).",
+                           0.0)
+                     .range(-180.0, 180.0)
+                     .units("deg"));
+  l.add("compression_factor",
+        real_node("Stiffness in compression as a fraction of the stiffness in tension (cords "
+                  "buckle).",
+                  1.0)
+            .range(0.0, 1.0));
+  m.add("layers", collection_node("Cord layers, by name.", l));
+  return m;
+}
+
 SchemaNode initial_velocity_schema() {
   SchemaNode v = map_node(
       "Initial velocity of every node: `rotation`: v = velocity + angular_velocity axis x (x - "
@@ -383,6 +428,7 @@ SchemaNode build() {
   s.add("damping", d);
   s.add("constraints", collection_node("Prescribed motions, by name.", constraint_schema()));
   s.add("rigid_bodies", collection_node("Rigid bodies with a spin, by name.", rigid_body_schema()));
+  s.add("membranes", collection_node("Membranes with cord layers, by name.", membrane_schema()));
   s.add("initial_velocity", initial_velocity_schema());
   s.add("loads", collection_node("Distributed loads, by name.", load_schema()));
   s.add("rigid_surfaces",

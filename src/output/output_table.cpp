@@ -31,7 +31,9 @@ std::vector<OutputEntry> build() {
   base("kinetic_energy", "J",
        "1/2 sum m v(n)^2 over the nodes, v(n) the mean of the half-step velocities, plus the "
        "kinetic energy of the added masses and inertias of rigid plates and bodies.");
-  base("internal_energy", "J", "strain_energy + hourglass_energy of all elements.");
+  base("internal_energy", "J",
+       "strain_energy + hourglass_energy of all elements, plus the energy stored in the cords "
+       "of the membranes.");
   base("external_work", "J",
        "Work done on the body since t = 0 by the loads, the reactions of the constraints "
        "(prescribed motions, rigid plates, rigid bodies) and the prescribed motion of the "
@@ -75,12 +77,16 @@ std::vector<OutputEntry> build() {
   base("heat_to_road", "J",
        "Frictional heat given to the road since t = 0 (0 without the thermal model).");
   base("hourglass_energy", "J", "Energy of the hourglass control (reduced elements).");
-  base("strain_energy", "J", "Elastic strain energy of all elements at t(n).");
+  base("strain_energy", "J",
+       "Elastic strain energy of all elements at t(n), and of the membranes' cords.");
   base("dt", "s", "The step dt(n+1/2) that follows the row.");
   base("step", "1", "The step number n of the row.");
   // ---- history.csv: columns of the scene's objects
   add(kH, "internal_energy_<part>", "J",
       "internal_energy of the named part (scenes with scene.parts).");
+  add(kH, "membrane_energy_<membrane>", "J",
+      "Energy stored in the cords of the named membrane (scenes with scene.membranes; part of "
+      "internal_energy).");
   for (const auto& [c, u] :
        std::vector<std::pair<const char*, const char*>>{{"normal_force", "N"},
                                                         {"friction_force_x", "N"},

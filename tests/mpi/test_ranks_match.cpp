@@ -13,6 +13,7 @@
 #include "app/simulation.hpp"
 #include "input/json_tree.hpp"
 #include "tests/support/record.hpp"
+#include "tests/support/tube_scene.hpp"
 
 namespace {
 
@@ -100,6 +101,19 @@ grip::Json block_scene(const std::string& formulation) {
       "time": {"end": 0.003},
       "output": {"history_interval": 5e-5}
     })");
+  if (formulation == "membrane_tube") {
+    // a rubber tube with hoop cords on its inner surface, inflated: the membranes' forces,
+    // masses and stable step cross the partition (each rank writes its own copy of the mesh)
+    grip::test::Tube tb;
+    tb.around = 16;
+    const std::string mesh = std::string(GRIP_BINARY_DIR) + "/test_tmp/tube_rank" +
+                             std::to_string(Tpetra::getDefaultComm()->getRank()) + ".msh";
+    std::filesystem::create_directories(std::string(GRIP_BINARY_DIR) + "/test_tmp");
+    grip::test::write_tube_mesh(tb, mesh);
+    grip::Json s = grip::test::tube_scene(tb, mesh);
+    s["time"]["end"] = 0.004;
+    return s;
+  }
   if (formulation == "contact_pcam") return sliding_scene("pcam");
   if (formulation == "contact_nodal") return sliding_scene("nodal");
   if (formulation.find("_top") != std::string::npos) return loaded_scene(formulation);
@@ -140,6 +154,9 @@ void compare(const grip::RunResult& one, const grip::RunResult& two, double& wor
     return vec ? name.substr(0, name.size() - 1) : name;
   };
   for (size_t c = 0; c < one.columns.size(); ++c) {
+    // the tube's plane-strain hold: the z reactions of its two ends cancel, the net is
+    // round-off (1e-17 N against the 60 N of the pressure) with no digits to compare
+    if (one.columns[c] == "reaction_plane_z") continue;
     double scale = 0;
     for (size_t k = 0; k < one.columns.size(); ++k)
       if (group(one.columns[k]) == group(one.columns[c]))
@@ -193,6 +210,10 @@ TEST_P(RanksMatch, HistoryEqualsOneRank) {
     grip::test::record("1 rank vs 2 ranks, " + GetParam(), "2-rank max energy error",
                        two.max_energy_error, 1e-2);
   }
+  if (GetParam() == "membrane_tube") {
+    // not vacuous: the cords carry the pressure
+    EXPECT_GT(one.final_value("membrane_energy_hoop"), 0.5 * one.final_value("internal_energy"));
+  }
   if (GetParam() == "spinning_body") {
     // not vacuous: the top turns and the torque does work against friction
     EXPECT_GT(std::abs(one.final_value("spin_angle_top")), 1e-4);
@@ -218,6 +239,7 @@ TEST_P(RanksMatch, HistoryEqualsOneRank) {
 INSTANTIATE_TEST_SUITE_P(Scenes, RanksMatch,
                          ::testing::Values("reduced", "fbar", "contact_pcam", "contact_nodal",
                                            "pressure_top", "velocity_top", "displacement_top",
-                                           "two_parts", "two_pairs", "spinning_body"));
+                                           "two_parts", "two_pairs", "spinning_body",
+                                           "membrane_tube"));
 
 }  // namespace

@@ -488,6 +488,13 @@ TEST(Cli, CheckRefusesWhatRunRefuses) {
        "scene.output.probes.p.nodes: unknown node set 'topp' (the mesh has: all, bottom,"},
       {"--set scene.output.probes.p.nodes=top --set scene.output.probes.p.at=[0,0,0]",
        "scene.output.probes.p: give either nodes (a node set: every node of it) or at"},
+      {"--set scene.membranes.belt.surface=roof --set scene.membranes.belt.layers.a.stiffness=1e6",
+       "scene.membranes.belt.surface: unknown surface 'roof'"},
+      {"--set scene.membranes.belt.surface=top",
+       "scene.membranes.belt.layers: a membrane needs at least one cord layer"},
+      {"--set scene.membranes.belt.surface=top --set scene.membranes.belt.layers.a.stiffness=1e6 "
+       "--set scene.membranes.belt.direction=[0,0,1]",
+       "scene.membranes.belt: the reference direction is normal to quad 0"},
       {"--set scene.output.fields=[displacement,stres]",
        "scene.output.fields[1]: must be one of displacement | velocity |"},
   };
@@ -529,6 +536,10 @@ TEST(Cli, IgnoredKeysAndOddScenesWarn) {
          "    pcam_alpha: 10.0\n"
          "    friction: {rate_temperature: {model: wlf_savkoor, file: f.csv}}\n"
          "  thermal: {conductivity: 0.3}\n"
+         "  membranes:\n"
+         "    m: {surface: top, direction: [1, 0, 0], axis: [0, 0, 1], layers: {l: {stiffness: "
+         "1.0e6}}}\n"
+         "    n: {surface: top, axis_point: [0, 0, 0], layers: {l: {stiffness: 1.0e6}}}\n"
          "  time: {end: 1.0e-3}\n"
          "  output: {directory: out}\n";
   }
@@ -544,7 +555,10 @@ TEST(Cli, IgnoredKeysAndOddScenesWarn) {
       "scene.contact.friction.rate_temperature.file: ignored with "
       "scene.contact.friction.rate_temperature.model = wlf_savkoor (it uses C1, C2, T_ref, f_min, "
       "h, v_eps, v_m)",
-      "scene.thermal.conductivity: ignored with scene.thermal.enabled = false"};
+      "scene.thermal.conductivity: ignored with scene.thermal.enabled = false",
+      "scene.membranes.m.direction: ignored with scene.membranes.m.axis given (the reference "
+      "direction is circumferential)",
+      "scene.membranes.n.axis_point: ignored without scene.membranes.n.axis"};
   for (const char* cmd : {"check", "run"}) {
     const GripRun r = grip(dir, std::string(cmd) + " w.yaml");
     EXPECT_EQ(r.rc, 0) << r.err;
