@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <type_traits>
 
 #include "physics/tensor3.hpp"
@@ -86,9 +87,17 @@ inline double bulk_viscosity(double rho, double L, double c, double trD, double 
 }  // namespace
 
 ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x0,
-                           Material material, ElementParams params)
-    : conn_(std::move(conn)), material_(std::move(material)), params_(params) {
+                           Material material, ElementParams params, Prony prony)
+    : conn_(std::move(conn)), material_(std::move(material)), params_(params), prony_(prony) {
   G0_ = std::visit([](const auto& m) { return m.shear_modulus(); }, material_);
+  if (prony_.n > 0) {
+    if (std::holds_alternative<LinearElastic>(material_))
+      throw std::invalid_argument("viscoelasticity needs a hyperelastic material");
+    const size_t np = size_t(num_elements()) * state_points();
+    ve_state_.resize(np * prony_.stride());
+    for (size_t p = 0; p < np; ++p)
+      Viscoelastic<NeoHookean>::initial_state(prony_, &ve_state_[p * prony_.stride()]);
+  }
   {
     // small-strain nu of the material, for the assumed-strain stabilisation
     const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
@@ -269,9 +278,14 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
     }
     // one cube root per element: J^-2/3 serves the stress, the wave speed and the energy
     const double Jm23 = kHasSplit<Mat> ? 1.0 / std::cbrt(J * J) : 1.0;
-    double P[9];
+    double P[9], w_ve = 0;
     if constexpr (kHasSplit<Mat>) {
       mat.pk1_iso(F, C, J, Jm23, P);
+      if constexpr (kIsViscoelastic<Mat>) {
+        double d = 0;
+        w_ve = mat.relax(e, F, C, J, P, d);
+        r.viscoelastic_dissipation += V0_[e] * d;
+      }
       const double p = mat.dU(J);
       for (int k = 0; k < 9; ++k) P[k] += p * C[k];
     } else {
@@ -380,7 +394,7 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
     }
     if (energies) {
       if constexpr (kHasSplit<Mat>)
-        r.strain_energy += V * (mat.energy_iso(F, Jm23) + mat.U(J));
+        r.strain_energy += V * (mat.energy_iso(F, Jm23) + mat.U(J) + w_ve);
       else
         r.strain_energy += V * mat.energy(F);
       r.hourglass_energy += ehg;
@@ -472,12 +486,18 @@ ElementStepResult ElementBlock::full_forces(const Mat& mat, const double* u, con
         const double w = gp_[80 * size_t(e) + 10 * p + 9];
         const double Jm23 = 1.0 / std::cbrt(Jg[p] * Jg[p]);
         mat.pk1_iso(Fg[p], Cg[p], Jg[p], Jm23, Pe[p]);
+        double w_ve = 0;
+        if constexpr (kIsViscoelastic<Mat>) {
+          double d = 0;
+          w_ve = mat.relax(8 * size_t(e) + p, Fg[p], Cg[p], Jg[p], Pe[p], d);
+          r.viscoelastic_dissipation += w * d;
+        }
         if (!fbar) {
           const double pr = mat.dU(Jg[p]);
           for (int k = 0; k < 9; ++k) Pe[p][k] += pr * Cg[p][k];
         }
         if (energies)
-          r.strain_energy += w * (mat.energy_iso(Fg[p], Jm23) + (fbar ? 0.0 : mat.U(Jg[p])));
+          r.strain_energy += w * (mat.energy_iso(Fg[p], Jm23) + w_ve + (fbar ? 0.0 : mat.U(Jg[p])));
       }
       if (fbar) {
         S = mat.dU(Jbar) * Jbar * V0_[e];
@@ -531,8 +551,42 @@ ElementStepResult ElementBlock::full_forces(const Mat& mat, const double* u, con
   return r;
 }
 
+int ElementBlock::state_points() const {
+  return params_.formulation == Formulation::Full || params_.formulation == Formulation::Fbar ? 8
+                                                                                              : 1;
+}
+
+ElementStepResult ElementBlock::internal_forces(const double* u, const double* v, double* f,
+                                                bool energies, double dt) {
+  if (prony_.n == 0) return internal_forces(u, v, f, energies);
+  // the viscoelastic instantiations: the scalar loops with the branches' state
+  return std::visit(
+      [&](const auto& m) -> ElementStepResult {
+        using M = std::decay_t<decltype(m)>;
+        if constexpr (!kHasSplit<M>) {
+          throw std::logic_error("viscoelasticity needs a hyperelastic material");
+        } else {
+          const Viscoelastic<M> vm{m, prony_, ve_state_.data(), dt, G0_};
+          switch (params_.formulation) {
+            case Formulation::Reduced:
+              return reduced_forces<false>(vm, u, v, f, energies);
+            case Formulation::AssumedStrain:
+              return reduced_forces<true>(vm, u, v, f, energies);
+            case Formulation::Full:
+              return full_forces(vm, u, v, f, energies, false);
+            case Formulation::Fbar:
+              return full_forces(vm, u, v, f, energies, true);
+          }
+          return ElementStepResult{};
+        }
+      },
+      material_);
+}
+
 ElementStepResult ElementBlock::internal_forces(const double* u, const double* v, double* f,
                                                 bool energies) const {
+  if (prony_.n > 0)
+    throw std::logic_error("a viscoelastic block's forces need the step: internal_forces(..., dt)");
   return std::visit(
       [&](const auto& m) {
         switch (params_.formulation) {
@@ -557,13 +611,32 @@ void ElementBlock::element_fields(const double* u, double* stress6, double* ener
           double ue[8][3];
           gather(conn_[e], u, ue);
           double sig[6] = {}, W = 0;
-          auto add_point = [&](const double* F, double w) {
+          auto add_point = [&](const double* F, double w, size_t point) {
             double C[9], P[9], s[9], s6[6];
             t3::cof(F, C);
             const double J = F[0] * C[0] + F[1] * C[1] + F[2] * C[2];
             mat.pk1(F, C, J, P);
             // the geometrically linear model's stress is P = sigma itself
             using M = std::decay_t<decltype(mat)>;
+            if constexpr (kHasSplit<M>) {
+              if (prony_.n > 0) {
+                // the state of the last step: P - sum g P_iso + F S_v, W - sum g W_iso + stored
+                const double* st = &ve_state_[point * prony_.stride()];
+                const double* Sv = st + 6 * prony_.n + 12;
+                const double Jm23 = 1.0 / std::cbrt(J * J), gs = prony_.g_sum();
+                const double Sm[9] = {Sv[0], Sv[3], Sv[5], Sv[3], Sv[1],
+                                      Sv[4], Sv[5], Sv[4], Sv[2]};
+                double Pi[9], FS[9];
+                mat.pk1_iso(F, C, J, Jm23, Pi);
+                t3::mul(F, Sm, FS);
+                for (int k = 0; k < 9; ++k) P[k] += FS[k] - gs * Pi[k];
+                double stored = 0;
+                for (int i = 0; i < prony_.n; ++i)
+                  if (prony_.g[i] > 0)
+                    stored += ve::ddot6(st + 6 * i, st + 6 * i) / (4 * prony_.g[i] * G0_);
+                W += w * (stored - gs * mat.energy_iso(F, Jm23));
+              }
+            }
             if constexpr (std::is_same_v<M, LinearElastic>) {
               t3::sym6(P, s6);
               for (int k = 0; k < 6; ++k) sig[k] += w * s6[k];
@@ -581,7 +654,7 @@ void ElementBlock::element_fields(const double* u, double* stress6, double* ener
             for (int a = 0; a < 8; ++a)
               for (int i = 0; i < 3; ++i)
                 for (int j = 0; j < 3; ++j) F[3 * i + j] += ue[a][i] * B[3 * a + j];
-            add_point(F, 1.0);
+            add_point(F, 1.0, size_t(e));
           } else {
             double Fg[8][9], Jbar = 0;
             for (int p = 0; p < 8; ++p) {
@@ -600,7 +673,7 @@ void ElementBlock::element_fields(const double* u, double* stress6, double* ener
                 const double alpha = std::cbrt(Jbar / t3::det(F));
                 for (int k = 0; k < 9; ++k) F[k] *= alpha;
               }
-              add_point(F, gp_[80 * size_t(e) + 10 * p + 9] / V0_[e]);
+              add_point(F, gp_[80 * size_t(e) + 10 * p + 9] / V0_[e], 8 * size_t(e) + p);
             }
           }
           for (int k = 0; k < 6; ++k) stress6[6 * size_t(e) + k] = sig[k];

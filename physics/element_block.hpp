@@ -32,7 +32,9 @@ struct ElementStepResult {
   double viscous_power = 0.0;     ///< bulk-viscosity dissipation rate, W
   double strain_energy = 0.0;     ///< J, only when energies were asked for
   double hourglass_energy = 0.0;  ///< J, only when energies were asked for
-  int inverted = -1;              ///< first local element with J <= 0, or -1
+  /// J dissipated by the Prony branches over the step that ended at this call (viscoelastic)
+  double viscoelastic_dissipation = 0.0;
+  int inverted = -1;  ///< first local element with J <= 0, or -1
   double inverted_J = 0.0;
   int dt_element = -1;  ///< element that sets dt_min
 };
@@ -40,8 +42,9 @@ struct ElementStepResult {
 class ElementBlock {
  public:
   /// conn: local node ids of each element; x0: reference coordinates of the local nodes [n][3].
+  /// prony: the viscoelastic relaxation of a hyperelastic material (n = 0: elastic, no state).
   ElementBlock(std::vector<std::array<int, 8>> conn, const double* x0, Material material,
-               ElementParams params);
+               ElementParams params, Prony prony = {});
 
   int num_elements() const { return static_cast<int>(conn_.size()); }
   const std::vector<std::array<int, 8>>& connectivity() const { return conn_; }
@@ -53,9 +56,22 @@ class ElementBlock {
   /// Frees what only the set-up needs (the mass weights): add_lumped_mass no longer works.
   void release_setup_data();
 
-  /// f += f_int(u); see the contract at the top of this file.
+  /// f += f_int(u); see the contract at the top of this file. Elastic blocks only (a
+  /// viscoelastic block throws std::logic_error: its stress needs the step).
   ElementStepResult internal_forces(const double* u, const double* v, double* f,
                                     bool energies) const;
+  /// The same, and a viscoelastic block advances its branches over dt = t(n) - t(n-1), the time
+  /// since the previous call (0 at the first).
+  ElementStepResult internal_forces(const double* u, const double* v, double* f, bool energies,
+                                    double dt);
+
+  const Prony& prony() const { return prony_; }
+  bool viscoelastic() const { return prony_.n > 0; }
+  /// Integration points with a viscoelastic state per element (1 for the 1-point formulations,
+  /// 8 for full and fbar), and the state: [element][point][prony().stride()], empty if elastic.
+  int state_points() const;
+  const std::vector<double>& viscoelastic_state() const { return ve_state_; }
+  std::vector<double>& viscoelastic_state() { return ve_state_; }
 
   /// Per element: Cauchy stress (xx yy zz xy yz xz, mean over integration points) and strain
   /// energy density per reference volume (J/m^3), for the field output.
@@ -86,6 +102,8 @@ class ElementBlock {
   std::vector<std::array<int, 8>> conn_;
   Material material_;
   ElementParams params_;
+  Prony prony_;
+  std::vector<double> ve_state_;   ///< [e][point][prony_.stride()], viscoelastic only
   double G0_;                      ///< small-strain shear modulus (hourglass stiffness)
   double lam_mu_ = 0, nubar_ = 0;  ///< assumed_strain: lambda / mu and nu / (1 - nu), small strain
   std::vector<double> rho_;        ///< [e] density (mass scaling may raise it)

@@ -170,4 +170,138 @@ constexpr bool kHasSplit = !std::is_same_v<M, LinearElastic>;
 
 using Material = std::variant<LinearElastic, NeoHookean, MooneyRivlin>;
 
+/// Prony series of the isochoric stress (Abaqus' *VISCOELASTIC, TIME=PRONY): relative shear
+/// moduli g_i >= 0 (sum < 1) and relaxation times tau_i > 0. The material's moduli are the
+/// instantaneous ones; the relaxation modulus is G(t) = G0 (1 - sum g_i (1 - exp(-t/tau_i))).
+/// n = 0: elastic. Fixed size (no allocation), at most kMaxTerms terms.
+struct Prony {
+  static constexpr int kMaxTerms = 8;
+  int n = 0;
+  double g[kMaxTerms] = {}, tau[kMaxTerms] = {};
+  double g_sum() const {
+    double s = 0;
+    for (int i = 0; i < n; ++i) s += g[i];
+    return s;
+  }
+  /// doubles of state per integration point: Q_i (6 each), S_iso, C and S_v of the last update
+  int stride() const { return 6 * n + 18; }
+};
+
+namespace ve {
+// symmetric tensors as 6 components xx yy zz xy yz xz
+inline double ddot6(const double* A, const double* B) {
+  return A[0] * B[0] + A[1] * B[1] + A[2] * B[2] + 2 * (A[3] * B[3] + A[4] * B[4] + A[5] * B[5]);
+}
+}  // namespace ve
+
+/// The viscoelastic form of a hyperelastic material Base (docs/theory.md section 3b): the
+/// isochoric second Piola-Kirchhoff stress S_iso = F^-1 P_iso relaxes through Maxwell branches
+///   Q_i(n+1) = exp(-x_i) Q_i(n) + g_i (1 - exp(-x_i)) / x_i (S_iso(n+1) - S_iso(n)), x_i =
+///   dt/tau_i
+/// (exact for S_iso linear in time over the step), and the stress is
+///   S = (1 - sum g_i) S_iso + DEV(sum Q_i) + S_vol,  DEV(A) = A - (A:C) C^-1 / 3,
+/// referential, hence objective; DEV keeps the Kirchhoff overstress traceless (the volumetric
+/// response stays elastic). The stable step and the stabilisation use the instantaneous moduli
+/// of Base (wave_moduli, shear_tangent forward to it). energy_iso is the long-term (equilibrium)
+/// part (1 - sum g_i) W_iso; relax() returns what the branches store.
+/// state: [point][Prony::stride()], advanced by relax() over the step dt.
+template <class Base>
+struct Viscoelastic {
+  const Base& base;
+  const Prony& prony;
+  double* state;
+  double dt;
+  double G0;  ///< instantaneous small-strain shear modulus (the branches' stored energy)
+
+  double shear_modulus() const { return base.shear_modulus(); }
+  void pk1_iso(const double* F, const double* C, double J, double Jm23, double* P) const {
+    base.pk1_iso(F, C, J, Jm23, P);
+  }
+  double dU(double J) const { return base.dU(J); }
+  double U(double J) const { return base.U(J); }
+  double energy_iso(const double* F, double Jm23) const {
+    return (1.0 - prony.g_sum()) * base.energy_iso(F, Jm23);
+  }
+  void wave_moduli(const double* F, double J, double Jm23, double& K_t, double& G_t) const {
+    base.wave_moduli(F, J, Jm23, K_t, G_t);
+  }
+  void wave_moduli(const double* F, double J, double& K_t, double& G_t) const {
+    base.wave_moduli(F, J, K_t, G_t);
+  }
+  double shear_tangent(const double* F, const double* C, double J, double Jm23, double* dG) const {
+    return base.shear_tangent(F, C, J, Jm23, dG);
+  }
+
+  /// Advances the branches of integration point `point` to F and turns P (in: the instantaneous
+  /// P_iso(F), out: (1 - sum g_i) P_iso + F DEV(sum Q_i)). C = cof F, J = det F. Adds to
+  /// `dissipated` the energy per reference volume dissipated over the step: the work of the
+  /// overstress (trapezoidal in the Green-Lagrange strain) minus the change of the stored
+  /// energy sum |Q_i|^2 / (4 g_i G0). Returns the stored energy per reference volume.
+  double relax(size_t point, const double* F, const double* C, double J, double* P,
+               double& dissipated) const {
+    const int n = prony.n;
+    double* s = state + point * size_t(prony.stride());
+    double* Q = s;
+    double* S_prev = s + 6 * n;
+    double* C_prev = s + 6 * n + 6;
+    double* Sv_prev = s + 6 * n + 12;
+    // S_iso = F^-1 P_iso, F^-1 = cof(F)^T / J; C = F^T F; C^-1 = F^-1 F^-T
+    double Fi[9], Sf[9];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Fi[3 * i + j] = C[3 * j + i] / J;
+    t3::mul(Fi, P, Sf);
+    const double S[6] = {
+        Sf[0], Sf[4], Sf[8], 0.5 * (Sf[1] + Sf[3]), 0.5 * (Sf[5] + Sf[7]), 0.5 * (Sf[2] + Sf[6])};
+    double Cr[9], Ci[9];
+    t3::mul_bt(Fi, Fi, Ci);  // F^-1 F^-T
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        Cr[3 * i + j] = F[i] * F[j] + F[3 + i] * F[3 + j] + F[6 + i] * F[6 + j];
+    const double C6[6] = {Cr[0], Cr[4], Cr[8], Cr[1], Cr[5], Cr[2]};
+    const double Ci6[6] = {Ci[0], Ci[4], Ci[8], Ci[1], Ci[5], Ci[2]};
+    double stored_old = 0, stored = 0, Qs[6] = {};
+    for (int i = 0; i < n; ++i) {
+      double* q = Q + 6 * i;
+      const double x = dt / prony.tau[i];
+      const double a = std::exp(-x);
+      const double b = x > 1e-8 ? -std::expm1(-x) / x : 1.0 - 0.5 * x;
+      const double w = prony.g[i] > 0 ? 1.0 / (4.0 * prony.g[i] * G0) : 0.0;  // g = 0: Q = 0
+      stored_old += w * ve::ddot6(q, q);
+      for (int k = 0; k < 6; ++k) {
+        q[k] = a * q[k] + prony.g[i] * b * (S[k] - S_prev[k]);
+        Qs[k] += q[k];
+      }
+      stored += w * ve::ddot6(q, q);
+    }
+    const double tr = ve::ddot6(Qs, C6) / 3.0;
+    double Sv[6], work = 0;
+    for (int k = 0; k < 6; ++k) Sv[k] = Qs[k] - tr * Ci6[k];
+    // dE = (C - C_prev) / 2 (the shear components of the 6-vectors are the tensor's)
+    for (int k = 0; k < 6; ++k) {
+      const double dE = 0.5 * (C6[k] - C_prev[k]);
+      work += 0.5 * (Sv[k] + Sv_prev[k]) * dE * (k < 3 ? 1.0 : 2.0);
+    }
+    dissipated += work - (stored - stored_old);
+    for (int k = 0; k < 6; ++k) S_prev[k] = S[k], C_prev[k] = C6[k], Sv_prev[k] = Sv[k];
+    // P = (1 - sum g) P_iso + F Sv
+    const double c = 1.0 - prony.g_sum();
+    const double Sm[9] = {Sv[0], Sv[3], Sv[5], Sv[3], Sv[1], Sv[4], Sv[5], Sv[4], Sv[2]};
+    double FS[9];
+    t3::mul(F, Sm, FS);
+    for (int k = 0; k < 9; ++k) P[k] = c * P[k] + FS[k];
+    return stored;
+  }
+  /// The state of a point at rest: no branch stress, C = I.
+  static void initial_state(const Prony& p, double* s) {
+    for (int k = 0; k < p.stride(); ++k) s[k] = 0.0;
+    double* C = s + 6 * p.n + 6;
+    C[0] = C[1] = C[2] = 1.0;
+  }
+};
+
+template <class M>
+constexpr bool kIsViscoelastic = false;
+template <class B>
+constexpr bool kIsViscoelastic<Viscoelastic<B>> = true;
+
 }  // namespace grip

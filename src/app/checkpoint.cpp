@@ -67,6 +67,15 @@ void Simulation::write_checkpoint() {
     for (const auto& [key, value] : fingerprint()) ck.put_text("scene " + key, value);
     ck.put_text("ranks", std::to_string(ex_->size()));
   }
+  if (block_->viscoelastic()) {
+    // the Prony branches per global element (restarts on another number of ranks)
+    const int ns = block_->state_size();
+    std::vector<double> local(ns * size_t(block_->num_elements())), buf;
+    block_->export_state(local.data());
+    const double* G = ex_->gather_elements(local.data(), ns, buf);
+    if (root)
+      ck.put("elements.viscoelastic", std::vector<double>(G, G + ns * size_t(lm_.global_elements)));
+  }
   constexpr int kc = ContactPair::kStateComponents;
   for (const auto& p : pairs_) {
     std::vector<double> local(kc * size_t(lm_.num_local())), buf;
@@ -140,7 +149,7 @@ double Simulation::read_checkpoint() {
     ls_.dt_min = loop.at(6);
     ls_.dt_max = loop.at(7);
     ls_.warned_dt = loop.at(8) != 0;
-    ledger_.load(ck.get("ledger").data());
+    ledger_.load(ck.get("ledger"));
     if (exact_ && ck.has("history.exact_times"))
       exact_->load(ck.get("history.exact_times"),
                    res_.columns.size() + (probes_ ? Probes::kValues * size_t(probes_->size()) : 0));
@@ -162,6 +171,20 @@ double Simulation::read_checkpoint() {
         size_t pos = 0;
         c->load(ck.get("constraint." + c->name()), pos);
       }
+    if (block_->viscoelastic()) {
+      const size_t ns = block_->state_size();
+      const auto& G = ck.get("elements.viscoelastic");
+      if (G.size() != ns * size_t(lm_.global_elements))
+        throw InputError(fmt::format(
+            "--restart {}: the checkpoint is of another scene: {} viscoelastic values per "
+            "element (this scene: {})",
+            dir, G.size() / std::max<size_t>(1, lm_.global_elements), ns));
+      std::vector<double> local(ns * size_t(block_->num_elements()));
+      for (int e = 0; e < block_->num_elements(); ++e)
+        std::copy(&G[ns * size_t(lm_.elem_gid[e])], &G[ns * size_t(lm_.elem_gid[e])] + ns,
+                  &local[ns * size_t(e)]);
+      block_->import_state(local.data());
+    }
     constexpr int kc = ContactPair::kStateComponents;
     for (auto& p : pairs_) {
       const auto& G = ck.get("contact." + (p.name.empty() ? std::string("pair") : p.name));

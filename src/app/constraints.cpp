@@ -26,10 +26,15 @@ Amplitude amplitude_from(const Json& j, const std::string& path) {
   const std::string t = j.at("type");
   a.type = t == "ramp"          ? Amplitude::Type::Ramp
            : t == "smooth_step" ? Amplitude::Type::SmoothStep
+           : t == "sine"        ? Amplitude::Type::Sine
                                 : Amplitude::Type::Constant;
   a.start = j.at("start");
   a.end = j.at("end");
-  if (a.type != Amplitude::Type::Constant && !(a.end > a.start))
+  a.frequency = j.at("frequency");
+  if (a.type == Amplitude::Type::Sine && !(a.frequency > 0))
+    throw InputError(
+        fmt::format("{}.frequency: must be > 0 for a sine amplitude (got {})", path, a.frequency));
+  if (a.type != Amplitude::Type::Constant && a.type != Amplitude::Type::Sine && !(a.end > a.start))
     throw InputError(fmt::format("{}.end: must be > start ({}) for a {} amplitude (got {})", path,
                                  a.start, t, a.end));
   return a;

@@ -7,11 +7,13 @@ namespace grip {
 
 EnergyLedger::AtStep EnergyLedger::advance(double dt_prev, double dt_next, double external_prev,
                                            double external_next, double viscous_prev,
-                                           double viscous_next, double frictional) {
+                                           double viscous_next, double frictional,
+                                           double viscoelastic) {
   FD_ += frictional;
+  VD_ += viscoelastic;
   AtStep a;
   a.external_work = W_ + 0.5 * dt_prev * external_prev;
-  a.viscous = D_ + 0.5 * dt_prev * viscous_prev;
+  a.viscous = D_ + 0.5 * dt_prev * viscous_prev + VD_;
   W_ += 0.5 * dt_prev * external_prev + 0.5 * dt_next * external_next;
   D_ += 0.5 * dt_prev * viscous_prev + 0.5 * dt_next * viscous_next;
   return a;
@@ -32,11 +34,12 @@ double EnergyLedger::error_of(double KE, double IE, double external_work, double
 }
 
 void EnergyLedger::save(std::vector<double>& buf) const {
-  buf.insert(buf.end(), {W_, D_, FD_, E0_});
+  buf.insert(buf.end(), {W_, D_, FD_, E0_, VD_});
 }
 
-void EnergyLedger::load(const double* b) {
-  W_ = b[0], D_ = b[1], FD_ = b[2], E0_ = b[3];
+void EnergyLedger::load(const std::vector<double>& b) {
+  W_ = b.at(0), D_ = b.at(1), FD_ = b.at(2), E0_ = b.at(3);
+  VD_ = b.size() > 4 ? b[4] : 0.0;
 }
 
 }  // namespace grip

@@ -21,6 +21,35 @@ Material build_material(const Json& m, const std::string& path) {
                       m["bulk_modulus"].get<double>()};
 }
 
+Prony build_prony(const Json& m, const std::string& path) {
+  Prony p;
+  if (!m.contains("viscoelastic")) return p;
+  const std::string at = path + ".viscoelastic";
+  const Json& v = m.at("viscoelastic");
+  if (m.at("model") == "linear_elastic")
+    throw InputError(fmt::format(
+        "{}: needs a hyperelastic model (neo_hookean or mooney_rivlin), not linear_elastic", at));
+  for (const char* k : {"g", "tau"})
+    if (!v.contains(k))
+      throw InputError(fmt::format("{}.{}: required (a list, one value per Prony term)", at, k));
+  const std::vector<double> g = v.at("g"), tau = v.at("tau");
+  if (g.size() > size_t(Prony::kMaxTerms))
+    throw InputError(
+        fmt::format("{}.g: at most {} Prony terms (got {})", at, Prony::kMaxTerms, g.size()));
+  if (tau.size() != g.size())
+    throw InputError(fmt::format(
+        "{}.tau: {} relaxation times for {} relative moduli (one per term, equal lengths)", at,
+        tau.size(), g.size()));
+  double sum = 0;
+  for (double x : g) sum += x;
+  if (!(sum < 1.0))
+    throw InputError(
+        fmt::format("{}.g: the relative moduli must sum to less than 1 (got {})", at, sum));
+  p.n = static_cast<int>(g.size());
+  for (int i = 0; i < p.n; ++i) p.g[i] = g[i], p.tau[i] = tau[i];
+  return p;
+}
+
 namespace {
 
 ElementParams element_params(const Json& el, double density) {
@@ -62,7 +91,7 @@ ElementParts::ElementParts(const Json& scene, const Mesh& mesh, LocalMesh& lm) {
       p.elements[e] = e, part_of_[e] = 0, index_in_part_[e] = e;
     p.block = std::make_unique<ElementBlock>(
         std::move(lm.hex), lm.x0.data(), build_material(mat, "scene.material"),
-        element_params(scene.at("element"), mat.at("density")));
+        element_params(scene.at("element"), mat.at("density")), build_prony(mat, "scene.material"));
     parts_.push_back(std::move(p));
   } else {
     named_ = true;
@@ -118,9 +147,9 @@ ElementParts::ElementParts(const Json& scene, const Mesh& mesh, LocalMesh& lm) {
         }
       const std::string mat = pj.at("material");
       const Json& mj = materials.at(mat);
-      p.block = std::make_unique<ElementBlock>(std::move(conn), lm.x0.data(),
-                                               build_material(mj, "scene.materials." + mat),
-                                               element_params(pj, mj.at("density")));
+      p.block = std::make_unique<ElementBlock>(
+          std::move(conn), lm.x0.data(), build_material(mj, "scene.materials." + mat),
+          element_params(pj, mj.at("density")), build_prony(mj, "scene.materials." + mat));
       parts_.push_back(std::move(p));
       ++k;
     }
@@ -130,9 +159,9 @@ ElementParts::ElementParts(const Json& scene, const Mesh& mesh, LocalMesh& lm) {
 }
 
 ElementStepResult ElementParts::internal_forces(const double* u, const double* v, double* f,
-                                                bool energies) {
+                                                bool energies, double dt) {
   if (parts_.size() == 1) {
-    ElementStepResult r = parts_[0].block->internal_forces(u, v, f, energies);
+    ElementStepResult r = parts_[0].block->internal_forces(u, v, f, energies, dt);
     if (energies) part_energy_[0] = r.strain_energy + r.hourglass_energy;
     if (named_) {
       if (r.dt_element >= 0) r.dt_element = parts_[0].elements[r.dt_element];
@@ -143,12 +172,13 @@ ElementStepResult ElementParts::internal_forces(const double* u, const double* v
   ElementStepResult all;
   for (size_t k = 0; k < parts_.size(); ++k) {
     const Part& p = parts_[k];
-    const ElementStepResult r = p.block->internal_forces(u, v, f, energies);
+    const ElementStepResult r = p.block->internal_forces(u, v, f, energies, dt);
     if (r.dt_min < all.dt_min) {
       all.dt_min = r.dt_min;
       all.dt_element = r.dt_element >= 0 ? p.elements[r.dt_element] : -1;
     }
     all.viscous_power += r.viscous_power;
+    all.viscoelastic_dissipation += r.viscoelastic_dissipation;
     all.strain_energy += r.strain_energy;
     all.hourglass_energy += r.hourglass_energy;
     if (all.inverted < 0 && r.inverted >= 0) {
@@ -158,6 +188,44 @@ ElementStepResult ElementParts::internal_forces(const double* u, const double* v
     if (energies) part_energy_[k] = r.strain_energy + r.hourglass_energy;
   }
   return all;
+}
+
+bool ElementParts::viscoelastic() const {
+  for (const auto& p : parts_)
+    if (p.block->viscoelastic()) return true;
+  return false;
+}
+
+int ElementParts::state_size() const {
+  int n = 0;
+  for (const auto& p : parts_)
+    if (p.block->viscoelastic())
+      n = std::max(n, p.block->state_points() * p.block->prony().stride());
+  return n;
+}
+
+void ElementParts::export_state(double* per_element) const {
+  const size_t n = state_size();
+  std::fill(per_element, per_element + n * num_elements_, 0.0);
+  for (const auto& p : parts_) {
+    if (!p.block->viscoelastic()) continue;
+    const size_t m = size_t(p.block->state_points()) * p.block->prony().stride();
+    const std::vector<double>& s = p.block->viscoelastic_state();
+    for (size_t j = 0; j < p.elements.size(); ++j)
+      std::copy(&s[m * j], &s[m * j] + m, per_element + n * size_t(p.elements[j]));
+  }
+}
+
+void ElementParts::import_state(const double* per_element) {
+  const size_t n = state_size();
+  for (auto& p : parts_) {
+    if (!p.block->viscoelastic()) continue;
+    const size_t m = size_t(p.block->state_points()) * p.block->prony().stride();
+    std::vector<double>& s = p.block->viscoelastic_state();
+    for (size_t j = 0; j < p.elements.size(); ++j)
+      std::copy(per_element + n * size_t(p.elements[j]),
+                per_element + n * size_t(p.elements[j]) + m, &s[m * j]);
+  }
 }
 
 void ElementParts::add_lumped_mass(double* mass) const {

@@ -36,7 +36,17 @@ class ElementParts {
   /// Every block's f_int added into f; the combined result, with the element indices
   /// (dt_element, inverted) as local elements of the rank. With energies, part_energy() holds
   /// each part's strain + hourglass energy (this rank's share).
-  ElementStepResult internal_forces(const double* u, const double* v, double* f, bool energies);
+  /// dt: the time since the previous call (viscoelastic parts advance their branches over it).
+  ElementStepResult internal_forces(const double* u, const double* v, double* f, bool energies,
+                                    double dt);
+  /// true when a part's material has Prony terms
+  bool viscoelastic() const;
+  /// The viscoelastic state per local element, for the checkpoint: state_size() doubles per
+  /// element (the largest points * Prony::stride() over the parts; shorter ones and elastic
+  /// parts zero-padded). import_state puts it back.
+  int state_size() const;
+  void export_state(double* per_element) const;
+  void import_state(const double* per_element);
   const std::vector<double>& part_energy() const { return part_energy_; }
 
   void add_lumped_mass(double* mass) const;
@@ -63,5 +73,8 @@ class ElementParts {
 
 /// The material model of a scene entry (path: its key path, for messages).
 Material build_material(const Json& m, const std::string& path);
+/// The Prony series of a scene material entry's `viscoelastic` block (n = 0 without it);
+/// InputError naming the key for a bad series.
+Prony build_prony(const Json& m, const std::string& path);
 
 }  // namespace grip

@@ -270,7 +270,7 @@ void Simulation::assemble_mass() {
 void Simulation::compute_forces(bool energies) {
   std::fill(nf_.f.begin(), nf_.f.end(), 0.0);
   t_elements_.start();
-  elem_ = block_->internal_forces(nf_.u.data(), nf_.v.data(), nf_.f.data(), energies);
+  elem_ = block_->internal_forces(nf_.u.data(), nf_.v.data(), nf_.f.data(), energies, ls_.dt_prev);
   t_elements_.stop();
   if (!loads_.empty()) {
     std::fill(f_ext_.begin(), f_ext_.end(), 0.0);
@@ -487,6 +487,7 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
                              st.dt_next,
                              double(ls_.step)};
   row.insert(row.end(), part_energy.begin(), part_energy.end());
+  if (block_->viscoelastic()) row.push_back(ledger_.viscoelastic());
   if (named_pairs_) {
     // per pair: normal force, friction force x y z, mu_eff, contact area, max pressure,
     // frictional dissipation (the pair's nodes' accumulated energy)
@@ -651,6 +652,7 @@ void Simulation::history_columns() {
   res_.columns = history_base_columns();
   if (block_->named())
     for (const auto& p : block_->parts()) res_.columns.push_back("internal_energy_" + p.name);
+  if (block_->viscoelastic()) res_.columns.push_back("viscoelastic_dissipation");
   if (named_pairs_)
     for (const auto& p : pairs_)
       for (const char* c :
@@ -905,7 +907,7 @@ RunResult Simulation::run() {
     // contact damping is viscous; slip dissipation of the last step is added as it happened
     const double road = contact_ ? ctot_.road_power : 0.0;
     const double cdamp = contact_ ? ctot_.damping_power : 0.0;
-    double sums[14] = {external.prev + road,
+    double sums[15] = {external.prev + road,
                        external.next + road,
                        viscous.prev + elem_.viscous_power + cdamp,
                        viscous.next + elem_.viscous_power + cdamp,
@@ -922,7 +924,8 @@ RunResult Simulation::run() {
       sums[12] = ctot_.wlf_clamped;
       sums[13] = ctot_.table_clamped;
     }
-    ex_->sum(sums, 14);
+    sums[14] = elem_.viscoelastic_dissipation;
+    ex_->sum(sums, 15);
     // the third entry: the stop signal of this rank (see `stopping`), at no extra message
     double cmax[3] = {contact_ ? ctot_.max_pressure : 0.0, contact_ ? ctot_.max_penetration : 0.0,
                       double(stop_signal())};
@@ -933,8 +936,8 @@ RunResult Simulation::run() {
       check_contact(cmax, sums[12], sums[13]);
     }
     if (!std::isfinite(sums[4])) fail(watch_.velocity(sums[4], ls_.step, ls_.t, st.dt_next));
-    const EnergyLedger::AtStep w =
-        ledger_.advance(st.dt_prev, st.dt_next, sums[0], sums[1], sums[2], sums[3], sums[5]);
+    const EnergyLedger::AtStep w = ledger_.advance(st.dt_prev, st.dt_next, sums[0], sums[1],
+                                                   sums[2], sums[3], sums[5], sums[14]);
     // output when due
     if (hist) record_history(st, w, sums, cmax, final || stop);
     if (frame) {

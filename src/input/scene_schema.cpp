@@ -11,12 +11,16 @@ SchemaNode amplitude_schema() {
   SchemaNode a = map_node(
       "Time history multiplying the value: `constant` (1), `ramp` (linear from 0 at `start` to "
       "1 at `end`), `smooth_step` (10s^3 - 15s^4 + 6s^5 with s = (t - start)/(end - start), "
-      "zero velocity and acceleration at both ends, as Abaqus' SMOOTH STEP).");
-  a.add("type", enum_node("Amplitude shape.", {"constant", "ramp", "smooth_step"}, "constant"));
+      "zero velocity and acceleration at both ends, as Abaqus' SMOOTH STEP), `sine` "
+      "(sin(2 pi frequency (t - start)) from `start` on, 0 before).");
+  a.add("type",
+        enum_node("Amplitude shape.", {"constant", "ramp", "smooth_step", "sine"}, "constant"));
   a.add("start", real_node("Time at which the ramp starts.", 0.0).non_negative().units("s"));
   a.add("end", real_node("Time at which the ramp reaches 1 (must be > start).", 0.0)
                    .non_negative()
                    .units("s"));
+  a.add("frequency",
+        real_node("(grip) sine: frequency (must be > 0).", 0.0).non_negative().units("Hz"));
   return a;
 }
 
@@ -68,6 +72,16 @@ SchemaNode material_schema() {
   m.add("C01", real_node("mooney_rivlin: C01.", 0.0).non_negative().units("Pa"));
   m.add("bulk_modulus",
         real_node("neo_hookean, mooney_rivlin: bulk modulus K.", 50.0e6).positive().units("Pa"));
+  SchemaNode v = map_node(
+      "(grip) neo_hookean, mooney_rivlin: Prony-series viscoelasticity of the isochoric stress, "
+      "as Abaqus' *VISCOELASTIC, TIME=PRONY. C10, C01 are then the instantaneous moduli; the "
+      "relaxation modulus is G(t) = G0 (1 - sum g_i (1 - exp(-t/tau_i))), the long-term one "
+      "G0 (1 - sum g_i). The volumetric response stays elastic. Absent: elastic. Not with "
+      "linear_elastic (an input error). docs/theory.md section 3b.");
+  v.add("g", real_list_node("Relative shear moduli g_i >= 0, sum < 1, at most 8 terms.")
+                 .range(0.0, 1.0, false, true));
+  v.add("tau", real_list_node("Relaxation times tau_i, one per g_i.").positive().units("s"));
+  m.add("viscoelastic", v.if_given());
   return m;
 }
 

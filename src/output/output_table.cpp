@@ -31,7 +31,9 @@ std::vector<OutputEntry> build() {
   base("kinetic_energy", "J",
        "1/2 sum m v(n)^2 over the nodes, v(n) the mean of the half-step velocities, plus the "
        "kinetic energy of the added masses and inertias of rigid plates and bodies.");
-  base("internal_energy", "J", "strain_energy + hourglass_energy of all elements.");
+  base("internal_energy", "J",
+       "strain_energy + hourglass_energy of all elements (viscoelastic materials: with the "
+       "energy stored in their Prony branches).");
   base("external_work", "J",
        "Work done on the body since t = 0 by the loads, the reactions of the constraints "
        "(prescribed motions, rigid plates, rigid bodies) and the prescribed motion of the "
@@ -39,8 +41,8 @@ std::vector<OutputEntry> build() {
   base("frictional_dissipation", "J",
        "Energy dissipated by slip at the contact nodes since t = 0, all pairs.");
   base("viscous_dissipation", "J",
-       "Energy dissipated since t = 0 by bulk viscosity, mass-proportional damping and normal "
-       "contact damping.");
+       "Energy dissipated since t = 0 by bulk viscosity, mass-proportional damping, normal "
+       "contact damping and the viscoelastic materials (viscoelastic_dissipation).");
   base("contact_energy", "J",
        "Energy stored in the contact penalty springs and the elastic-stick springs, all pairs.");
   base("energy_error", "1",
@@ -75,12 +77,17 @@ std::vector<OutputEntry> build() {
   base("heat_to_road", "J",
        "Frictional heat given to the road since t = 0 (0 without the thermal model).");
   base("hourglass_energy", "J", "Energy of the hourglass control (reduced elements).");
-  base("strain_energy", "J", "Elastic strain energy of all elements at t(n).");
+  base("strain_energy", "J",
+       "Elastic strain energy of all elements at t(n); viscoelastic materials: the long-term "
+       "(equilibrium) energy plus the energy stored in the Prony branches.");
   base("dt", "s", "The step dt(n+1/2) that follows the row.");
   base("step", "1", "The step number n of the row.");
   // ---- history.csv: columns of the scene's objects
   add(kH, "internal_energy_<part>", "J",
       "internal_energy of the named part (scenes with scene.parts).");
+  add(kH, "viscoelastic_dissipation", "J",
+      "Energy dissipated by the Prony branches of the viscoelastic materials since t = 0 (part "
+      "of viscous_dissipation; scenes with a `viscoelastic` material).");
   for (const auto& [c, u] :
        std::vector<std::pair<const char*, const char*>>{{"normal_force", "N"},
                                                         {"friction_force_x", "N"},
@@ -134,7 +141,8 @@ std::vector<OutputEntry> build() {
   // ---- per element
   add(kE, "stress", "Pa",
       "Cauchy stress, 9 components (row-major xx xy xz yx ...), the volume-weighted mean over "
-      "the element's integration points; elastic stress without the bulk viscosity pressure.");
+      "the element's integration points; the elastic (and viscoelastic) stress without the bulk "
+      "viscosity pressure.");
   for (const char* c :
        {"stress_xx", "stress_yy", "stress_zz", "stress_xy", "stress_yz", "stress_xz"})
     add(kE, c, "Pa", "One component of stress, for ParaView's labels.");
