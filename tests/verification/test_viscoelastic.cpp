@@ -10,10 +10,14 @@
 // update, not a linearisation; the measured errors are printed and are far smaller.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
+#include "app/simulation.hpp"
+#include "input/json_tree.hpp"
 #include "physics/element_block.hpp"
 #include "tests/support/record.hpp"
 
@@ -261,3 +265,93 @@ TEST(Viscoelastic, StateOnlyWhenThereAreTerms) {
 }
 
 }  // namespace
+
+namespace {
+
+constexpr double kFreq = 100.0;
+
+// inputs/examples/viscoelastic_block.yaml (a block bonded at its base, its top driven in x at
+// velocity v0 sin(2 pi 100 t), from rest), with a series of short times g = (0.2, 0.2, 0.1),
+// tau = (0.1, 1, 3) ms, so that the start transient has decayed by exp(-13) at 40 ms; history
+// rows at exact multiples of 50 us (200 per period).
+grip::Json block_scene() {
+  grip::Json s = grip::read_scene_file(std::string(GRIP_SOURCE_DIR) +
+                                       "/inputs/examples/viscoelastic_block.yaml");
+  s["material"]["viscoelastic"] = {{"g", {0.2, 0.2, 0.1}}, {"tau", {1e-4, 1e-3, 3e-3}}};
+  s["output"]["exact_times"] = true;
+  return s;
+}
+
+}  // namespace
+
+// (d) The energy balance of a grip run with no damping of any kind: E = KE + IE + D - W stays
+// at E(0) to 1e-5 of the largest internal energy (measured 1e-7: the overstress work is
+// trapezoidal in the strain, the branches exact), and over the last, steady period the
+// viscoelastic dissipation the run reports equals the area of the loop of the top's reaction
+// against its displacement, sum (R_k + R_k-1)/2 (u_k - u_k-1) over the 200 rows, within 1 %
+// (the trapezoidal sampling of the reaction, which carries the block's ringing, and the
+// exp(-13) transient; measured below).
+TEST(Viscoelastic, BlockRunClosesTheBalanceAndDissipatesTheLoop) {
+  grip::RunOptions o;
+  o.write_files = false;
+  o.serial = true;
+  const grip::RunResult r = grip::run_scene(grip::resolve_scene(block_scene()), o);
+  const int it = r.column("time"), iK = r.column("kinetic_energy"),
+            iU = r.column("internal_energy"), iW = r.column("external_work"),
+            iD = r.column("viscous_dissipation"), iV = r.column("viscoelastic_dissipation"),
+            iR = r.column("reaction_shear_x");
+  ASSERT_GE(iV, 0);
+  double Umax = 0, err = 0;
+  const auto& first = r.history.front();
+  const double E0 = first[iK] + first[iU] + first[iD] - first[iW];
+  for (const auto& h : r.history) {
+    Umax = std::max(Umax, h[iU]);
+    err = std::max(err, std::abs(h[iK] + h[iU] + h[iD] - h[iW] - E0));
+    EXPECT_EQ(h[iD], h[iV]);  // no bulk viscosity, no damping: all of it is viscoelastic
+  }
+  const double w = 2 * kPi * kFreq, v0 = 0.06283185307179587;
+  auto u = [&](double t) { return v0 * (1 - std::cos(w * t)) / w; };
+  double loop = 0, D0 = 0, D1 = 0;
+  for (size_t k = 1; k < r.history.size(); ++k) {
+    const auto &a = r.history[k - 1], &b = r.history[k];
+    if (a[it] < 0.04 - 1e-9) continue;
+    if (D0 == 0) D0 = a[iV];
+    loop += 0.5 * (a[iR] + b[iR]) * (u(b[it]) - u(a[it]));
+    D1 = b[iV];
+  }
+  const double rel = std::abs((D1 - D0) / loop - 1);
+  std::printf(
+      "  %d steps; max |E - E0| %.3g J = %.3g of the largest internal energy %.4g J; run's "
+      "max energy_error %.3g; last period: loop %.6g J, viscoelastic dissipation %.6g J "
+      "(%.2g)\n",
+      r.steps, err, err / Umax, Umax, r.max_energy_error, loop, D1 - D0, rel);
+  EXPECT_GT(D1 - D0, 0.0);
+  EXPECT_LT(err / Umax, 1e-5);
+  EXPECT_LT(r.max_energy_error, 1e-4);
+  EXPECT_LT(rel, 0.01);
+  grip::test::record("viscoelastic block sheared at 100 Hz", "energy balance / max IE", err / Umax,
+                     1e-5);
+  grip::test::record("viscoelastic block sheared at 100 Hz", "dissipation per period / loop - 1",
+                     rel, 0.01);
+}
+
+// The tread set of the example scene gives the loss factor of a tread compound over the
+// excitation band of rolling: 0.1 <= tan delta <= 0.2 at 10, 100 and 1000 Hz (the closed form,
+// which the harmonic test above verifies the model against).
+TEST(Viscoelastic, TreadSeriesHasTheLossFactorOfATreadCompound) {
+  const grip::Json s = grip::read_scene_file(std::string(GRIP_SOURCE_DIR) +
+                                             "/inputs/examples/viscoelastic_block.yaml");
+  const std::vector<double> g = s["material"]["viscoelastic"]["g"],
+                            tau = s["material"]["viscoelastic"]["tau"];
+  for (double f : {10.0, 100.0, 1000.0}) {
+    double G1 = 1, G2 = 0;
+    for (size_t i = 0; i < g.size(); ++i) {
+      const double x = 2 * kPi * f * tau[i];
+      G1 -= g[i] / (1 + x * x);
+      G2 += g[i] * x / (1 + x * x);
+    }
+    std::printf("  %g Hz: tan delta %.3f\n", f, G2 / G1);
+    EXPECT_GE(G2 / G1, 0.1) << f;
+    EXPECT_LE(G2 / G1, 0.2) << f;
+  }
+}
