@@ -194,7 +194,7 @@ inline double ddot6(const double* A, const double* B) {
 }
 }  // namespace ve
 
-/// The viscoelastic form of a hyperelastic material Base (docs/theory.md section 3b): the
+/// The viscoelastic form of a hyperelastic material Base (docs/theory.md section 2b): the
 /// isochoric second Piola-Kirchhoff stress S_iso = F^-1 P_iso relaxes through Maxwell branches
 ///   Q_i(n+1) = exp(-x_i) Q_i(n) + g_i (1 - exp(-x_i)) / x_i (S_iso(n+1) - S_iso(n)), x_i =
 ///   dt/tau_i

@@ -1,5 +1,5 @@
 # What it shows: a tread-rubber block (10 x 10 x 10 mm, 4 x 4 x 4 reduced hex8, neo-Hookean
-# with the five-term Prony series of the tread compound, docs/theory.md section 3b: loss factor
+# with the five-term Prony series of the tread compound, docs/theory.md section 2b: loss factor
 # tan delta 0.15 / 0.13 / 0.10 at 10 / 100 / 1000 Hz) bonded at its base and sheared at its top
 # by a prescribed x velocity 0.0628 m/s sin(2 pi 100 t): the top moves as
 # 0.1 mm (1 - cos(2 pi 100 t)) (1 % shear about a mean of 1 %, from rest), no damping and no

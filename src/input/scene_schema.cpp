@@ -77,7 +77,7 @@ SchemaNode material_schema() {
       "as Abaqus' *VISCOELASTIC, TIME=PRONY. C10, C01 are then the instantaneous moduli; the "
       "relaxation modulus is G(t) = G0 (1 - sum g_i (1 - exp(-t/tau_i))), the long-term one "
       "G0 (1 - sum g_i). The volumetric response stays elastic. Absent: elastic. Not with "
-      "linear_elastic (an input error). docs/theory.md section 3b.");
+      "linear_elastic (an input error). docs/theory.md section 2b.");
   v.add("g", real_list_node("Relative shear moduli g_i >= 0, sum < 1, at most 8 terms.")
                  .range(0.0, 1.0, false, true));
   v.add("tau", real_list_node("Relaxation times tau_i, one per g_i.").positive().units("s"));

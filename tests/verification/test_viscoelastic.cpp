@@ -1,4 +1,4 @@
-// Prony-series viscoelasticity (docs/theory.md section 3b) against the closed forms of linear
+// Prony-series viscoelasticity (docs/theory.md section 2b) against the closed forms of linear
 // viscoelasticity, on one hex8 element of every formulation under a homogeneous simple shear
 // (every formulation is exact for a homogeneous deformation: the hourglass modes are zero).
 //
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "app/simulation.hpp"
+#include "common/error.hpp"
 #include "input/json_tree.hpp"
 #include "physics/element_block.hpp"
 #include "tests/support/record.hpp"
@@ -354,4 +355,48 @@ TEST(Viscoelastic, TreadSeriesHasTheLossFactorOfATreadCompound) {
     EXPECT_GE(G2 / G1, 0.1) << f;
     EXPECT_LE(G2 / G1, 0.2) << f;
   }
+}
+
+// Bad series: an input error naming the key (exit 2 from the command line), in scene.material
+// and in a named material of scene.materials.
+TEST(Viscoelastic, BadSeriesNameTheKey) {
+  auto message = [](grip::Json s) {
+    try {
+      grip::RunOptions o;
+      o.write_files = false;
+      o.serial = true;
+      grip::check_scene(grip::resolve_scene(s), o);
+    } catch (const grip::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  grip::Json s = block_scene();
+  s["material"]["viscoelastic"] = {{"g", {0.6, 0.6}}, {"tau", {1.0, 1.0}}};
+  EXPECT_EQ(message(s),
+            "scene.material.viscoelastic.g: the relative moduli must sum to less than 1 (got 1.2)");
+  s["material"]["viscoelastic"] = {{"g", {0.1, 0.2}}, {"tau", {1.0}}};
+  EXPECT_EQ(message(s),
+            "scene.material.viscoelastic.tau: 1 relaxation times for 2 relative moduli (one per "
+            "term, equal lengths)");
+  s["material"]["viscoelastic"] = {{"g", std::vector<double>(9, 0.01)},
+                                   {"tau", std::vector<double>(9, 1.0)}};
+  EXPECT_EQ(message(s), "scene.material.viscoelastic.g: at most 8 Prony terms (got 9)");
+  s["material"] = {{"model", "linear_elastic"},
+                   {"E", 1e6},
+                   {"nu", 0.4},
+                   {"viscoelastic", {{"g", {0.1}}, {"tau", {1.0}}}}};
+  EXPECT_EQ(message(s),
+            "scene.material.viscoelastic: needs a hyperelastic model (neo_hookean or "
+            "mooney_rivlin), not linear_elastic");
+  grip::Json m = block_scene();
+  m["materials"]["tread"] = m["material"];
+  m["materials"]["tread"]["viscoelastic"] = {{"g", {0.7, 0.3}}, {"tau", {1.0, 2.0}}};
+  m.erase("material");
+  m["parts"]["all"] = {{"elements", "all"}, {"material", "tread"}};
+  m["parts"]["all"].update(m["element"]);
+  m.erase("element");
+  EXPECT_EQ(message(m),
+            "scene.materials.tread.viscoelastic.g: the relative moduli must sum to less than 1 "
+            "(got 1)");
 }
