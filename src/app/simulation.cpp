@@ -281,7 +281,7 @@ void Simulation::assemble_mass() {
 void Simulation::compute_forces(bool energies) {
   std::fill(nf_.f.begin(), nf_.f.end(), 0.0);
   t_elements_.start();
-  elem_ = block_->internal_forces(nf_.u.data(), nf_.v.data(), nf_.f.data(), energies);
+  elem_ = block_->internal_forces(nf_.u.data(), nf_.v.data(), nf_.f.data(), energies, ls_.dt_prev);
   if (membranes_)
     membrane_energy_ = membranes_->add_forces(lm_.x0.data(), nf_.u.data(), nf_.f.data(), energies);
   t_elements_.stop();
@@ -500,6 +500,7 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
                              st.dt_next,
                              double(ls_.step)};
   row.insert(row.end(), part_energy.begin(), part_energy.end());
+  if (block_->viscoelastic()) row.push_back(ledger_.viscoelastic());
   if (membranes_) {
     std::vector<double> me = membranes_->energy();
     ex_->sum(me.data(), static_cast<int>(me.size()));
@@ -669,6 +670,7 @@ void Simulation::history_columns() {
   res_.columns = history_base_columns();
   if (block_->named())
     for (const auto& p : block_->parts()) res_.columns.push_back("internal_energy_" + p.name);
+  if (block_->viscoelastic()) res_.columns.push_back("viscoelastic_dissipation");
   if (membranes_)
     for (const auto& m : membranes_->entries()) res_.columns.push_back("membrane_energy_" + m.name);
   if (named_pairs_)
@@ -925,7 +927,7 @@ RunResult Simulation::run() {
     // contact damping is viscous; slip dissipation of the last step is added as it happened
     const double road = contact_ ? ctot_.road_power : 0.0;
     const double cdamp = contact_ ? ctot_.damping_power : 0.0;
-    double sums[14] = {external.prev + road,
+    double sums[15] = {external.prev + road,
                        external.next + road,
                        viscous.prev + elem_.viscous_power + cdamp,
                        viscous.next + elem_.viscous_power + cdamp,
@@ -942,7 +944,8 @@ RunResult Simulation::run() {
       sums[12] = ctot_.wlf_clamped;
       sums[13] = ctot_.table_clamped;
     }
-    ex_->sum(sums, 14);
+    sums[14] = elem_.viscoelastic_dissipation;
+    ex_->sum(sums, 15);
     // the third entry: the stop signal of this rank (see `stopping`), at no extra message
     double cmax[3] = {contact_ ? ctot_.max_pressure : 0.0, contact_ ? ctot_.max_penetration : 0.0,
                       double(stop_signal())};
@@ -953,8 +956,8 @@ RunResult Simulation::run() {
       check_contact(cmax, sums[12], sums[13]);
     }
     if (!std::isfinite(sums[4])) fail(watch_.velocity(sums[4], ls_.step, ls_.t, st.dt_next));
-    const EnergyLedger::AtStep w =
-        ledger_.advance(st.dt_prev, st.dt_next, sums[0], sums[1], sums[2], sums[3], sums[5]);
+    const EnergyLedger::AtStep w = ledger_.advance(st.dt_prev, st.dt_next, sums[0], sums[1],
+                                                   sums[2], sums[3], sums[5], sums[14]);
     // output when due
     if (hist) record_history(st, w, sums, cmax, final || stop);
     if (frame) {
