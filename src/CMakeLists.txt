@@ -8,6 +8,7 @@ add_library(grip_core
   input/yaml_reader.cpp
   mesh/mesh.cpp
   mesh/gmsh_reader.cpp
+  mesh/tire.cpp
   parallel/partition.cpp
   parallel/exchange.cpp
   output/history.cpp

@@ -40,6 +40,7 @@
 #include "fmt/format.h"
 #include "input/schema.hpp"
 #include "mesh/mesh.hpp"
+#include "mesh/tire.hpp"
 #include "output/checkpoint_file.hpp"
 #include "output/fields_writer.hpp"
 #include "output/history.hpp"
@@ -101,6 +102,11 @@ Json resolve_scene(const Json& scene) {
   } else {
     r = validate(scene, scene_schema(), "scene");
   }
+  // the tire's keys only with the tire generator (the other scenes resolve as before)
+  if (r.contains("mesh") && r.at("mesh").at("generator") != "tire") {
+    r["mesh"].erase("tire");
+    r["mesh"].erase("pattern");
+  }
   // the resolved scene keeps the form it was given in (and resolves to itself)
   if (multi) {
     r.erase("material");
@@ -151,6 +157,41 @@ std::array<double, 3> vec3(const Json& j) {
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
 
+// scene.mesh.tire and scene.mesh.pattern (validated, defaults filled) as the generator's input
+TireParams tire_params(const Json& m) {
+  const Json& t = m.at("tire");
+  TireParams p;
+  p.outer_radius = t.at("outer_radius");
+  p.rim_diameter = t.at("rim_diameter");
+  p.rim_width = t.at("rim_width");
+  p.section_width = t.at("section_width");
+  p.tread_width = t.at("tread_width");
+  p.tread_depth = t.at("tread_depth");
+  p.tread_base = t.at("tread_base");
+  p.carcass_thickness = t.at("carcass_thickness");
+  p.widest_height = t.at("widest_height");
+  p.center =
+      t.contains("center") ? vec3(t.at("center")) : std::array<double, 3>{0.0, 0.0, p.outer_radius};
+  p.cells_around = t.at("cells_around");
+  p.cells_across = t.at("cells_across");
+  p.cells_depth = t.at("cells_depth");
+  p.cells_base = t.at("cells_base");
+  p.cells_carcass = t.at("cells_carcass");
+  p.cells_sidewall = t.at("cells_sidewall");
+  const Json& pt = m.at("pattern");
+  const std::string type = pt.at("type");
+  p.pattern.type = type == "ribs"     ? TirePattern::Type::Ribs
+                   : type == "blocks" ? TirePattern::Type::Blocks
+                   : type == "lugs"   ? TirePattern::Type::Lugs
+                                      : TirePattern::Type::Smooth;
+  p.pattern.grooves = pt.at("grooves");
+  p.pattern.groove_width = pt.at("groove_width");
+  p.pattern.pitches = pt.at("pitches");
+  p.pattern.lateral_groove_width = pt.at("lateral_groove_width");
+  p.pattern.lug_angle = pt.at("lug_angle");
+  return p;
+}
+
 Mesh build_mesh(const Json& m, const std::string& scene_dir) {
   const std::string gen = m.at("generator");
   const auto size = vec3(m.at("size"));
@@ -160,6 +201,7 @@ Mesh build_mesh(const Json& m, const std::string& scene_dir) {
                                          m.at("y_grading").get<double>(),
                                          m.at("z_grading").get<double>()};
   if (gen == "box") return make_box(size, cells, grading);
+  if (gen == "tire") return make_tire(tire_params(m));
   if (gen == "tapered_block") {
     if (!m.contains("top_size"))
       throw InputError("scene.mesh.top_size: required for generator tapered_block");

@@ -81,8 +81,16 @@ std::vector<std::string> ignored_keys(const Json& s) {
         s.at("mesh"), "scene.mesh", "generator", "box", {},
         {{"box", {"size", "cells", "z_grading", "x_grading", "y_grading"}},
          {"tapered_block", {"size", "cells", "z_grading", "x_grading", "y_grading", "top_size"}},
-         {"gmsh", {"file"}}},
+         {"gmsh", {"file"}},
+         {"tire", {"tire", "pattern"}}},
         out);
+  if (s.contains("mesh") && s.at("mesh").is_object() && s.at("mesh").contains("pattern"))
+    check_choice(s.at("mesh").at("pattern"), "scene.mesh.pattern", "type", "smooth", {},
+                 {{"smooth", {}},
+                  {"ribs", {"grooves", "groove_width"}},
+                  {"blocks", {"grooves", "groove_width", "pitches", "lateral_groove_width"}},
+                  {"lugs", {"pitches", "lateral_groove_width", "lug_angle"}}},
+                 out);
   if (s.contains("material")) material(s.at("material"), "scene.material", out);
   each("materials", [&](const Json& m, const std::string& p) { material(m, p, out); });
   if (s.contains("element")) element(s.at("element"), "scene.element", out);

@@ -20,11 +20,91 @@ SchemaNode amplitude_schema() {
   return a;
 }
 
+SchemaNode tire_schema() {
+  SchemaNode t = map_node(
+      "(grip) tire: the cross-section (a carcass strip of constant thickness from bead to bead, "
+      "the tread on the flat crown) revolved about the spin axis, parallel to y through "
+      "`center`; x forward, z up, the tread touching z = 0 at x = 0 with the default centre. "
+      "Defaults: a 225/45R17 tire on an 8 in rim, 11,520 elements (docs/tire.md).");
+  t.add("outer_radius",
+        real_node("Radius of the tread's outer surface.", 0.317).range(0.05, 2.0).units("m"));
+  t.add("rim_diameter", real_node("Rim diameter: the bead faces lie at half of it (17 in).", 0.4318)
+                            .range(0.05, 4.0)
+                            .units("m"));
+  t.add("rim_width",
+        real_node("Width between the carcass's outer faces at the beads (8 in).", 0.203)
+            .range(0.01, 1.0)
+            .units("m"));
+  t.add("section_width",
+        real_node("Width between the carcass's outer faces at the widest point.", 0.225)
+            .range(0.01, 1.0)
+            .units("m"));
+  t.add("tread_width",
+        real_node("Width of the tread (the flat crown).", 0.18).range(0.01, 1.0).units("m"));
+  t.add("tread_depth",
+        real_node("Depth of the pattern layer (the grooves).", 0.008).positive().units("m"));
+  t.add("tread_base", real_node("Thickness of the uncut tread layer under the grooves.", 0.0015)
+                          .positive()
+                          .units("m"));
+  t.add("carcass_thickness",
+        real_node("Thickness of the carcass strip (sidewalls and crown).", 0.009)
+            .positive()
+            .units("m"));
+  t.add("widest_height",
+        real_node("Height of the widest point above the rim radius, as a fraction of the height "
+                  "of the carcass mid-line at the crown above it.",
+                  0.5)
+            .range(0.1, 0.9));
+  t.add("center", real_list_node("A point of the spin axis (default [0, 0, outer_radius]).")
+                      .size(3)
+                      .units("m"));
+  t.add("cells_around", int_node("Sectors all round (uniform).", 160).range(8, 100000));
+  t.add("cells_across", int_node("Cells across the tread width.", 12).range(1, 10000));
+  t.add("cells_depth",
+        int_node("Cells through the tread depth (pattern layer).", 2).range(1, 1000));
+  t.add("cells_base", int_node("Cells through the tread base.", 1).range(1, 1000));
+  t.add("cells_carcass", int_node("Cells through the carcass thickness (`ply` lies on the "
+                                  "node layer cells_carcass / 2, rounded down).",
+                                  2)
+                             .range(2, 1000));
+  t.add("cells_sidewall",
+        int_node("Cells along each sidewall, from the tread edge to the bead.", 3).range(2, 10000));
+  return t;
+}
+
+SchemaNode tire_pattern_schema() {
+  SchemaNode p = map_node(
+      "(grip) tire: the tread pattern, whole cells of the pattern layer removed (the base is "
+      "never cut).");
+  p.add("type", enum_node("`smooth`: none; `ribs`: circumferential grooves; `blocks`: ribs cut "
+                          "by lateral grooves at the pitch; `lugs`: V-shaped lateral grooves at "
+                          "lug_angle from each shoulder to the centre rib.",
+                          {"smooth", "ribs", "blocks", "lugs"}, "smooth"));
+  p.add("grooves", int_node("ribs, blocks: circumferential grooves (evenly spaced, ribs between "
+                            "and at the shoulders).",
+                            4)
+                       .range(0, 1000));
+  p.add("groove_width",
+        int_node("ribs, blocks: cells across per circumferential groove.", 1).range(1, 1000));
+  p.add("pitches", int_node("blocks, lugs: lateral grooves around (must divide cells_around).", 40)
+                       .range(1, 100000));
+  p.add("lateral_groove_width",
+        int_node("blocks, lugs: cells around per lateral groove (less than the pitch).", 1)
+            .range(1, 100000));
+  p.add("lug_angle",
+        real_node("lugs: angle of the lateral grooves to the axis (a staircase of cells).", 30.0)
+            .range(0.0, 80.0)
+            .units("deg"));
+  return p;
+}
+
 SchemaNode mesh_schema() {
   SchemaNode m = map_node("The hex8 mesh: a built-in generator or a Gmsh file.");
   m.add("generator", enum_node("`box`: rectangular block; `tapered_block`: block whose top face is "
-                               "`top_size`; `gmsh`: read `file` (.msh 4.1, hexahedra).",
-                               {"box", "tapered_block", "gmsh"}, "box"));
+                               "`top_size`; `gmsh`: read `file` (.msh 4.1, hexahedra); `tire`: "
+                               "a tire revolved about the y axis from `tire`, with the tread "
+                               "`pattern` (docs/tire.md).",
+                               {"box", "tapered_block", "gmsh", "tire"}, "box"));
   m.add("size", real_list_node("Block size x, y, z; the bottom face is z = 0, x and y are "
                                "centred on 0 (box, tapered_block: bottom face size).",
                                std::vector<double>{0.02, 0.02, 0.01})
@@ -49,6 +129,8 @@ SchemaNode mesh_schema() {
       "y_grading",
       real_node("(grip) As x_grading, along y (> 1 refines towards ymin).", 1.0).range(1e-3, 1e3));
   m.add("file", string_node("gmsh: path of the .msh 4.1 file, relative to the scene file."));
+  m.add("tire", tire_schema());
+  m.add("pattern", tire_pattern_schema());
   return m;
 }
 
