@@ -1,9 +1,10 @@
 # What it shows: the tire generator's 225/45R17 tire (defaults of scene.mesh.tire, docs/tire.md)
-# with the tread pattern `blocks`: the 4 grooves of ribs cut by 40 lateral grooves of 1 cell (12.4 mm) at a pitch of 4 cells: blocks, void ratio 1/2.
+# with the tread pattern `blocks`: the 4 grooves of ribs cut by 40 lateral grooves of 1 cell
+# (12.4 mm) at a pitch of 4 cells: blocks, void ratio 1/2.
 # The bead is held, 2.5 bar inflate the carcass from `inner` (smooth step over the run), the
 # tread and carcass are two parts. A few explicit steps only: it shows that the mesh builds and
 # runs; one frame at the end (scripts/plot_tire_pattern draws the tread from it).
-# How long it runs: a few seconds on one core (~10560 elements, ~10 steps).
+# How long it runs: a few seconds on one core (9,600 elements, 14 steps).
 scene:
   title: Tire mesh, blocks tread, inflated for a few steps
   mesh:

@@ -1,14 +1,15 @@
 # What it shows: the tire generator's 225/45R17 tire (defaults of scene.mesh.tire, docs/tire.md)
-# with the tread pattern `lugs`: 40 V-shaped lateral grooves of 1 cell at 30 deg to the axis from each shoulder to a centre rib of 2 cells: void ratio 5/24.
+# with the tread pattern `lugs`: 32 V-shaped lateral grooves of 2 cells (25 mm around) at
+# 30 deg to the axis, from each shoulder to a centre rib of 2 cells: void ratio 1/3.
 # The bead is held, 2.5 bar inflate the carcass from `inner` (smooth step over the run), the
 # tread and carcass are two parts. A few explicit steps only: it shows that the mesh builds and
 # runs; one frame at the end (scripts/plot_tire_pattern draws the tread from it).
-# How long it runs: a few seconds on one core (~10720 elements, ~10 steps).
+# How long it runs: a few seconds on one core (10,240 elements, 14 steps).
 scene:
   title: Tire mesh, lugs tread, inflated for a few steps
   mesh:
     generator: tire
-    pattern: {type: lugs, pitches: 40, lateral_groove_width: 1, lug_angle: 30}
+    pattern: {type: lugs, pitches: 32, lateral_groove_width: 2, lug_angle: 30}
   materials:
     tread_rubber: {model: neo_hookean, density: 1150.0, C10: 0.8e6, bulk_modulus: 80.0e6}
     carcass_rubber: {model: neo_hookean, density: 1200.0, C10: 2.0e6, bulk_modulus: 200.0e6}

@@ -1,9 +1,10 @@
 # What it shows: the tire generator's 225/45R17 tire (defaults of scene.mesh.tire, docs/tire.md)
-# with the tread pattern `ribs`: 4 circumferential grooves of 1 cell (15 mm), 5 ribs: void ratio 1/3.
+# with the tread pattern `ribs`: 4 circumferential grooves of 1 cell (15 mm), 5 ribs: void
+# ratio 1/3.
 # The bead is held, 2.5 bar inflate the carcass from `inner` (smooth step over the run), the
 # tread and carcass are two parts. A few explicit steps only: it shows that the mesh builds and
 # runs; one frame at the end (scripts/plot_tire_pattern draws the tread from it).
-# How long it runs: a few seconds on one core (~10880 elements, ~10 steps).
+# How long it runs: a few seconds on one core (10,240 elements, 14 steps).
 scene:
   title: Tire mesh, ribs tread, inflated for a few steps
   mesh:

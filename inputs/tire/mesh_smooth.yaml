@@ -3,7 +3,7 @@
 # The bead is held, 2.5 bar inflate the carcass from `inner` (smooth step over the run), the
 # tread and carcass are two parts. A few explicit steps only: it shows that the mesh builds and
 # runs; one frame at the end (scripts/plot_tire_pattern draws the tread from it).
-# How long it runs: a few seconds on one core (~11520 elements, ~10 steps).
+# How long it runs: a few seconds on one core (11,520 elements, 15,360 nodes, 14 steps).
 scene:
   title: Tire mesh, smooth tread, inflated for a few steps
   mesh:

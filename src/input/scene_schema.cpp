@@ -92,7 +92,10 @@ SchemaNode tire_pattern_schema() {
         int_node("blocks, lugs: cells around per lateral groove (less than the pitch).", 1)
             .range(1, 100000));
   p.add("lug_angle",
-        real_node("lugs: angle of the lateral grooves to the axis (a staircase of cells).", 30.0)
+        real_node("lugs: angle of the lateral grooves to the axis (a staircase of cells; its "
+                  "step between neighbouring cells across must be less than "
+                  "lateral_groove_width).",
+                  30.0)
             .range(0.0, 80.0)
             .units("deg"));
   return p;

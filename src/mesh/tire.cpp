@@ -255,8 +255,9 @@ std::vector<char> tire_pattern_removed(const TireParams& p) {
   std::vector<char> cut(n, 1);
   if (pt.type == TirePattern::Type::Lugs) {
     // V-shaped lugs: from each shoulder towards the centre at lug_angle to the axis, a
-    // staircase of whole cells; the centre rib (the middle 2 cells, 1 when cells_across is odd)
-    // is not cut
+    // staircase of whole cells whose neighbouring columns share at least one cell face (a step
+    // less than the groove's width); the centre rib (the middle 2 cells, 1 when cells_across
+    // is odd) is not cut
     const double a = 0.5 * p.tread_width, dy = p.tread_width / n;
     const double ds = 2 * kPi * p.outer_radius / N;
     const double tn = std::tan(pt.lug_angle * kPi / 180.0);
@@ -269,11 +270,11 @@ std::vector<char> tire_pattern_removed(const TireParams& p) {
           fmt::format("scene.mesh.tire.cells_across: lugs need at least 3 (got {})", n));
     for (int i = (n - 1) / 2; i <= n / 2; ++i) cut[i] = 0;
     for (int i = 0; i + 1 < n; ++i)
-      if (cut[i] && cut[i + 1] && std::abs(shift[i + 1] - shift[i]) > pt.lateral_groove_width)
+      if (cut[i] && cut[i + 1] && std::abs(shift[i + 1] - shift[i]) >= pt.lateral_groove_width)
         throw InputError(fmt::format(
             "scene.mesh.pattern.lug_angle: {:g} deg steps the groove by {} cells between "
-            "neighbouring cells across, more than its lateral_groove_width {} (the groove would "
-            "break into pieces); lower the angle or widen the groove",
+            "neighbouring cells across, not less than its lateral_groove_width {} (the groove "
+            "would break into pieces touching at corners); lower the angle or widen the groove",
             pt.lug_angle, std::abs(shift[i + 1] - shift[i]), pt.lateral_groove_width));
   }
   for (int q = 0; q < pt.pitches; ++q)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "app/simulation.hpp"
 #include "input/json_tree.hpp"
@@ -57,9 +58,9 @@ TEST_P(TireRanks, RunsFiniteAndTwoRanksMatchOne) {
   EXPECT_GE(one.steps, 5);  // a few steps, not one
   EXPECT_EQ(one.steps, two.steps);
   // The rim's reaction is the sum of the inflation's nodal forces, of order p A_inner =
-  // 2.5e5 Pa x 0.65 m^2 = 1.6e5 N, which cancel by the tire's symmetry: its components are
+  // 2.5e5 Pa x 0.6 m^2 = 1.5e5 N, which cancel by the tire's symmetry: its components are
   // round-off (1e-11 N) with no relative accuracy of their own, compared against that sum.
-  const double force_scale = 2.5e5 * 0.65;
+  const double force_scale = 2.5e5 * 0.6;
   for (size_t c = 0; c < one.columns.size(); ++c) {
     double scale = one.columns[c].rfind("reaction_", 0) == 0 ? force_scale : 0.0;
     for (const auto& row : one.history) scale = std::max(scale, std::abs(row[c]));
@@ -76,7 +77,11 @@ TEST_P(TireRanks, RunsFiniteAndTwoRanksMatchOne) {
   EXPECT_GT(one.final_value("external_work"), 0.0);
   EXPECT_GT(one.final_value("internal_energy_carcass"), 0.0);
   EXPECT_GT(one.final_value("internal_energy_tread"), 0.0);
-  EXPECT_LT(one.max_energy_error, 1e-2);
+  // the energy error of the last row (the run's max_energy_error starts at step 100)
+  const double energy_error = one.final_value("energy_error");
+  std::printf("%s: %d steps, external work %.4g J, energy error %.3g\n", GetParam().c_str(),
+              one.steps, one.final_value("external_work"), energy_error);
+  EXPECT_LT(energy_error, 1e-2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Patterns, TireRanks, ::testing::Values("smooth", "blocks"));

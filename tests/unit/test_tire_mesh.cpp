@@ -164,6 +164,10 @@ TEST(TireMesh, SectionSizes) {
   for (int e : m.element_sets.at("tread"))
     for (int n : m.hex[e]) yt = std::max(yt, std::abs(node(m, n)[1] - p.center[1]));
   EXPECT_NEAR(2 * yt, p.tread_width, 1e-12);
+  std::printf("defaults: tread %.6g m^3, carcass %.6g m^3, inner %.4g m^2, belt %.4g m^2, "
+              "ply %.4g m^2, tread_surface %.4g m^2\n",
+              set_volume(m, "tread"), set_volume(m, "carcass"), surface_area(m, "inner"),
+              surface_area(m, "belt"), surface_area(m, "ply"), surface_area(m, "tread_surface"));
 }
 
 TEST(TireMesh, VolumesAndAreasConvergeToPappusAtSecondOrder) {
@@ -421,11 +425,13 @@ TEST(TireMesh, PatternVoidRatios) {
   const Case cases[] = {
       {TirePattern::Type::Ribs, 4 * 1 / n},                        // 4 grooves of 15 mm
       {TirePattern::Type::Blocks, 1 - (1 - 4 / n) * (1 - 1 / L)},  // and 40 lateral grooves
-      {TirePattern::Type::Lugs, (n - 2) / n * (1 / L)},            // centre rib of 2 cells uncut
+      {TirePattern::Type::Lugs, (n - 2) / n * (2 / 5.0)},          // centre rib of 2 cells uncut
   };
   for (const auto& c : cases) {
     TireParams p;
     p.pattern.type = c.type;
+    if (c.type == TirePattern::Type::Lugs)  // steps of 1 cell at 30 deg: grooves of 2 cells
+      p.pattern.pitches = 32, p.pattern.lateral_groove_width = 2;
     const Mesh m = grip::make_tire(p);
     const auto removed = grip::tire_pattern_removed(p);
     const double count = std::count(removed.begin(), removed.end(), 1);
@@ -448,6 +454,8 @@ TEST(TireMesh, LugsAreAStaircaseAtTheAngle) {
   TireParams p;
   p.pattern.type = TirePattern::Type::Lugs;
   p.pattern.lug_angle = 30;
+  p.pattern.pitches = 32;
+  p.pattern.lateral_groove_width = 2;
   const auto removed = grip::tire_pattern_removed(p);
   const int n = p.cells_across, N = p.cells_around;
   const double dy = p.tread_width / n, ds = 2 * kPi * p.outer_radius / N;
@@ -492,6 +500,10 @@ TEST(TireMesh, InputErrorsNameTheKey) {
   p.pattern.type = TirePattern::Type::Lugs;
   p.pattern.lug_angle = 70;  // steps of 3 cells per cell across
   expect_input_error(p, "scene.mesh.pattern.lug_angle: 70 deg steps the groove");
+  p.pattern.lug_angle = 30;  // steps of 1 cell: a groove of 1 cell would touch at corners only
+  expect_input_error(p, "scene.mesh.pattern.lug_angle: 30 deg steps the groove by 1 cells");
+  p.pattern.lateral_groove_width = 2;
+  EXPECT_NO_THROW(grip::make_tire(p));
   p = TireParams();
   p.tread_width = 0.21;  // no room for the shoulder
   expect_input_error(p, "scene.mesh.tire.tread_width: leaves no room for the shoulder");
