@@ -60,6 +60,13 @@ add_test(NAME regression_plot_scripts
                  $<TARGET_FILE:grip> ${PROJECT_BINARY_DIR}/test_tmp/plot_scripts
                  ${MPIEXEC_EXECUTABLE})
 set_tests_properties(regression_plot_scripts PROPERTIES LABELS regression TIMEOUT 300 PROCESSORS 2)
+# scripts/plot_tire_pattern on small tire runs (1 and 2 ranks) from another directory: the
+# PNG, -o, the void ratio it reads from the mesh, the refusals (exit 2).
+add_test(NAME regression_tire_plot
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/test_tire_plot.py
+                 $<TARGET_FILE:grip> ${PROJECT_BINARY_DIR}/test_tmp/tire_plot
+                 ${MPIEXEC_EXECUTABLE})
+set_tests_properties(regression_tire_plot PROPERTIES LABELS regression TIMEOUT 300 PROCESSORS 2)
 # SIGTERM / SIGINT sent to a running grip (1 process; mpiexec -np 2): exit code, summary status,
 # last history row and frame, checkpoint, and a --restart from it.
 add_test(NAME regression_signals

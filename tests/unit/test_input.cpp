@@ -205,7 +205,7 @@ TEST(Validate, UnknownKeyAtEveryDepth) {
   msg = validate_error("unknown2.yaml", "scene:\n  mesh:\n    foo: 1\n");
   EXPECT_EQ(msg,
             "scene.mesh.foo: unknown key (expected one of: generator, size, cells, top_size, "
-            "z_grading, x_grading, y_grading, file)");
+            "z_grading, x_grading, y_grading, file, tire, pattern)");
 
   msg = validate_error("unknown3.yaml",
                        "scene:\n  constraints:\n"
@@ -308,7 +308,8 @@ TEST(Validate, NonFiniteNumbers) {
 
 TEST(Validate, EnumNamesTheChoices) {
   EXPECT_EQ(validate_error("e1.yaml", "scene:\n  mesh:\n    generator: sphere\n"),
-            "scene.mesh.generator: must be one of box | tapered_block | gmsh (got 'sphere')");
+            "scene.mesh.generator: must be one of box | tapered_block | gmsh | tire (got "
+            "'sphere')");
   EXPECT_EQ(validate_error("e2.yaml",
                            "scene:\n  constraints:\n"
                            "    c: {nodes: top, type: rigid_plate, fixed: [x, w]}\n"),

@@ -9,7 +9,9 @@
 #include <map>
 #include <set>
 
+#include "app/simulation.hpp"
 #include "common/error.hpp"
+#include "input/schema.hpp"
 #include "mesh/tire.hpp"
 
 namespace {
@@ -164,10 +166,11 @@ TEST(TireMesh, SectionSizes) {
   for (int e : m.element_sets.at("tread"))
     for (int n : m.hex[e]) yt = std::max(yt, std::abs(node(m, n)[1] - p.center[1]));
   EXPECT_NEAR(2 * yt, p.tread_width, 1e-12);
-  std::printf("defaults: tread %.6g m^3, carcass %.6g m^3, inner %.4g m^2, belt %.4g m^2, "
-              "ply %.4g m^2, tread_surface %.4g m^2\n",
-              set_volume(m, "tread"), set_volume(m, "carcass"), surface_area(m, "inner"),
-              surface_area(m, "belt"), surface_area(m, "ply"), surface_area(m, "tread_surface"));
+  std::printf(
+      "defaults: tread %.6g m^3, carcass %.6g m^3, inner %.4g m^2, belt %.4g m^2, "
+      "ply %.4g m^2, tread_surface %.4g m^2\n",
+      set_volume(m, "tread"), set_volume(m, "carcass"), surface_area(m, "inner"),
+      surface_area(m, "belt"), surface_area(m, "ply"), surface_area(m, "tread_surface"));
 }
 
 TEST(TireMesh, VolumesAndAreasConvergeToPappusAtSecondOrder) {
@@ -513,6 +516,43 @@ TEST(TireMesh, InputErrorsNameTheKey) {
   p = TireParams();
   p.rim_width = 0.25;  // wider than the section
   expect_input_error(p, "scene.mesh.tire.rim_width: must not exceed section_width");
+  p.rim_width = 0.015;  // the two bead faces would overlap
+  expect_input_error(p, "scene.mesh.tire.rim_width: must exceed 2 carcass_thickness");
+  p = TireParams();
+  p.rim_width = 0.1, p.widest_height = 0.3;  // 62 mm inwards over 26 mm of height
+  expect_input_error(p, "scene.mesh.tire.rim_width: the lower sidewall from the widest point");
+  p = TireParams();
+  p.cells_carcass = 1;  // the generator's own check (the schema's range comes first in a scene)
+  expect_input_error(p, "scene.mesh.tire.cells_carcass: must be >= 2 (got 1)");
+  p = TireParams();
+  p.pattern.type = TirePattern::Type::Ribs;
+  p.pattern.grooves = 0;
+  expect_input_error(p, "scene.mesh.pattern.grooves: ribs need at least 1 groove");
+  p = TireParams();
+  p.cells_across = 2;
+  p.pattern.type = TirePattern::Type::Lugs;
+  expect_input_error(p, "scene.mesh.tire.cells_across: lugs need at least 3 (got 2)");
+}
+
+TEST(TireMesh, SceneKeys) {
+  // the tire's keys are resolved with the tire generator only; other scenes resolve as before
+  const grip::Json box =
+      grip::resolve_scene(grip::Json::parse(R"({"mesh": {"generator": "box"}})"));
+  EXPECT_FALSE(box.at("mesh").contains("tire"));
+  EXPECT_FALSE(box.at("mesh").contains("pattern"));
+  const grip::Json tire =
+      grip::resolve_scene(grip::Json::parse(R"({"mesh": {"generator": "tire"}})"));
+  EXPECT_EQ(tire.at("mesh").at("tire").at("cells_around"), 160);
+  EXPECT_EQ(tire.at("mesh").at("pattern").at("type"), "smooth");
+  EXPECT_FALSE(tire.at("mesh").at("tire").contains("center"));  // [0, 0, outer_radius]
+  // keys the choices ignore are warned about, naming the choice
+  const auto w = grip::ignored_keys(grip::Json::parse(
+      R"({"mesh": {"generator": "box", "tire": {}, "pattern": {"type": "ribs", "pitches": 8}}})"));
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_EQ(w[0].rfind("scene.mesh.tire: ignored with scene.mesh.generator = box", 0), 0u);
+  EXPECT_EQ(w[1].rfind("scene.mesh.pattern: ignored with scene.mesh.generator = box", 0), 0u);
+  EXPECT_EQ(
+      w[2].rfind("scene.mesh.pattern.pitches: ignored with scene.mesh.pattern.type = ribs", 0), 0u);
 }
 
 }  // namespace
