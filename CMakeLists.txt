@@ -16,6 +16,20 @@ if(GRIP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# Instruction set of the element kernels (grip_physics only): the batched hex8 loops are written
+# for the compiler's vectoriser, which emits AVX2 / AVX-512 code only when -march allows it.
+# Default: the build machine's own instruction set (-march=native) where the compiler accepts
+# it, so that a build runs where it was built; GRIP_ARCH="" gives the target's baseline (a
+# portable binary, e.g. SSE2 on x86-64), GRIP_ARCH=x86-64-v3 one that runs on any AVX2 machine.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native GRIP_HAVE_MARCH_NATIVE)
+if(GRIP_HAVE_MARCH_NATIVE)
+  set(grip_default_arch native)
+else()
+  set(grip_default_arch "")
+endif()
+set(GRIP_ARCH "${grip_default_arch}" CACHE STRING
+    "-march of the element kernels (empty: the compiler's default target)")
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 # The Debian Tpetra config includes the configs of the other packages: needs trilinos-all-dev.

@@ -43,6 +43,34 @@ struct GaussTables {
 };
 const GaussTables kGauss;
 
+// Elements per batch of the batched loops: the SIMD width in doubles of the target the file
+// is compiled for (GRIP_ARCH in CMakeLists.txt).
+#if defined(__AVX512F__)
+constexpr int kW = 8;
+#elif defined(__AVX__)
+constexpr int kW = 4;
+#else
+constexpr int kW = 2;
+#endif
+
+// Index of component k of element e in a batched array of n components per element.
+inline size_t bat(int e, int k, int n) {
+  return size_t(e / kW) * n * kW + size_t(k) * kW + e % kW;
+}
+inline size_t batched_size(int ne, int n) {
+  return size_t((ne + kW - 1) / kW) * n * kW;
+}
+// Copies the n components of element e of a batched array into dst[n].
+inline void unbatch(const std::vector<double>& a, int e, int n, double* dst) {
+  for (int k = 0; k < n; ++k) dst[k] = a[bat(e, k, n)];
+}
+// Fills the padding lanes of the last batch with element ne - 1.
+inline void pad_batches(std::vector<double>& a, int ne, int n) {
+  if (ne == 0 || a.empty()) return;
+  for (int e = ne; e % kW != 0; ++e)
+    for (int k = 0; k < n; ++k) a[bat(e, k, n)] = a[bat(ne - 1, k, n)];
+}
+
 inline void gather(const std::array<int, 8>& c, const double* src, double (*dst)[3]) {
   for (int a = 0; a < 8; ++a) {
     const double* p = src + 3 * c[a];
@@ -103,13 +131,13 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
   const bool reduced = params_.formulation == Formulation::Reduced || assumed;
   rho_.assign(ne, params_.density);
   V0_.resize(ne);
-  if (reduced) B0_.resize(24 * size_t(ne));  // full, fbar use the Gauss-point data
-  Mc_.resize(9 * size_t(ne));
+  if (reduced) B0_.resize(batched_size(ne, 24));  // full, fbar use the Gauss-point data
+  Mc_.resize(batched_size(ne, 9));
   mass_weights_.assign(8 * size_t(ne), 0.0);
   if (reduced) {
-    gamma_.resize(32 * size_t(ne));
+    gamma_.resize(batched_size(ne, 32));
     if (assumed)
-      frame_.resize(12 * size_t(ne));
+      frame_.resize(batched_size(ne, 12));
     else
       kappa_.resize(ne);
   } else {
@@ -146,7 +174,7 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
     for (int a = 0; a < 8; ++a)
       for (int j = 0; j < 3; ++j) {
         B[a][j] /= V;
-        if (reduced) B0_[24 * size_t(e) + 3 * a + j] = B[a][j];
+        if (reduced) B0_[bat(e, 3 * a + j, 24)] = B[a][j];
         BB += B[a][j] * B[a][j];
       }
     double Jc[9] = {}, Cc[9];
@@ -155,7 +183,7 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
         for (int k = 0; k < 3; ++k) Jc[3 * i + k] += X[a][i] * kXi[a][k] / 8;
     t3::cof(Jc, Cc);
     const double dc = t3::det(Jc);
-    for (int k = 0; k < 9; ++k) Mc_[9 * size_t(e) + k] = Cc[k] / dc;
+    for (int k = 0; k < 9; ++k) Mc_[bat(e, k, 9)] = Cc[k] / dc;
     if (reduced) {
       // gamma_ia = (h_ia - (sum_b h_ib X_b) . B_a) / 8: orthogonal to every linear field, so
       // the hourglass force vanishes for rigid motion and homogeneous strain (patch test).
@@ -164,7 +192,7 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
         for (int b = 0; b < 8; ++b)
           for (int j = 0; j < 3; ++j) hx[j] += kH[i][b] * X[b][j];
         for (int a = 0; a < 8; ++a)
-          gamma_[32 * size_t(e) + 8 * i + a] =
+          gamma_[bat(e, 8 * i + a, 32)] =
               (kH[i][a] - hx[0] * B[a][0] - hx[1] * B[a][1] - hx[2] * B[a][2]) / 8;
       }
       // kappa = 16/3 s G V B:B; with s = 0.5 the xi*eta mode of a cube has the energy of a
@@ -174,12 +202,21 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
     if (assumed) {
       // element axes: the rotation of the centre Jacobian Jc = R0 U0; half-lengths: the lengths
       // of its columns (Jc = R0 diag(a) for a rectangular box)
-      double* fr = &frame_[12 * size_t(e)];
+      double fr[12];
       t3::polar_rotation(Jc, fr);
       for (int k = 0; k < 3; ++k)
         fr[9 + k] = 1.0 / std::sqrt(Jc[k] * Jc[k] + Jc[3 + k] * Jc[3 + k] + Jc[6 + k] * Jc[6 + k]);
+      for (int k = 0; k < 12; ++k) frame_[bat(e, k, 12)] = fr[k];
     }
   }
+  pad_batches(B0_, ne, 24);
+  pad_batches(gamma_, ne, 32);
+  pad_batches(frame_, ne, 12);
+  pad_batches(Mc_, ne, 9);
+}
+
+int ElementBlock::batch_width() {
+  return kW;
 }
 
 void ElementBlock::add_lumped_mass(double* mass) const {
@@ -236,6 +273,59 @@ inline double assumed_strain_hourglass(const double (*ql)[3], const double* ia, 
   return E;
 }
 
+// On the lane loops: their iterations are independent (GCC: no dependence to prove; not
+// `omp simd`, whose privatised copies of the per-lane arrays GCC 12 cannot vectorise).
+#if defined(__clang__)
+#define GRIP_SIMD _Pragma("clang loop vectorize(enable)")
+#elif defined(__GNUC__)
+#define GRIP_SIMD _Pragma("GCC ivdep")
+#else
+#define GRIP_SIMD
+#endif
+
+// x^(-1/3) in arithmetic the compiler vectorises (the libm cbrt is a call per value): x is
+// scaled by 8 or 1/8 into [2^-1.5, 2^1.5] (exact), a degree-6 polynomial in x - 1 (relative
+// error below 2.9e-3, a least-squares fit), then three Newton steps y += y (1 - x y^3) / 3
+// (error 2 e^2 each: 1.6e-5, 5.2e-10, 5e-19, i.e. rounding: within 2 ulp of 1 / cbrt(x)).
+// Outside [2^-4.5, 2^4.5] (and for 0, negative, inf, nan) sets `fallback`: the caller then
+// takes 1 / std::cbrt(x) for that lane.
+inline double inv_cbrt_lane(double x, int& fallback) {
+  constexpr double lo = 0.35355339059327373, hi = 2.8284271247461903;  // 2^-1.5, 2^1.5
+  const double xs = x < lo ? 8.0 * x : (x > hi ? 0.125 * x : x);
+  const double s = x < lo ? 2.0 : (x > hi ? 0.5 : 1.0);
+  fallback = !(xs >= lo && xs <= hi);
+  const double t = xs - 1.0;
+  double y = 0.022452458825380529;
+  y = y * t - 0.11010487312828175;
+  y = y * t + 0.20624987331642375;
+  y = y * t - 0.21452035267753877;
+  y = y * t + 0.21677869855084203;
+  y = y * t - 0.32726759179460618;
+  y = y * t + 1.0000167202680044;
+  for (int it = 0; it < 3; ++it) y += y * (1.0 - xs * y * y * y) * (1.0 / 3.0);
+  return s * y;
+}
+
+// The materials whose stress is a function of F alone: their reduced and assumed_strain
+// elements run in batches (reduced_forces_batched). Any other material, e.g. one with internal
+// state per integration point, runs in the scalar per-element loop (reduced_forces) until its
+// state is stored in the batched layout; listed by name so that a new model is scalar by default.
+template <class M>
+constexpr bool kBatchedLoop = std::is_same_v<M, LinearElastic> || std::is_same_v<M, NeoHookean> ||
+                              std::is_same_v<M, MooneyRivlin>;
+
+// y[l] = x[l]^(-1/3) for the W lanes of a batch.
+inline void inv_cbrt_batch(const double* x, double* y) {
+  int fb[kW];
+  GRIP_SIMD
+  for (int l = 0; l < kW; ++l) y[l] = inv_cbrt_lane(x[l], fb[l]);
+  int any = 0;
+  for (int l = 0; l < kW; ++l) any |= fb[l];
+  if (any)
+    for (int l = 0; l < kW; ++l)
+      if (fb[l]) y[l] = 1.0 / std::cbrt(x[l]);
+}
+
 }  // namespace
 
 template <bool kAssumedStrain, class Mat>
@@ -246,7 +336,10 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
   const int ne = num_elements();
   for (int e = 0; e < ne; ++e) {
     const auto& c = conn_[e];
-    const double* B = &B0_[24 * size_t(e)];
+    double B[24], g[32], Mc[9];
+    unbatch(B0_, e, 24, B);
+    unbatch(gamma_, e, 32, g);
+    unbatch(Mc_, e, 9, Mc);
     double ue[8][3], ve[8][3];
     gather(c, u, ue);
     gather(c, v, ve);
@@ -282,7 +375,7 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
     const double rho = rho_[e] / J;
     const double cd = std::sqrt((Kt + 4.0 / 3.0 * Gt) / rho);
     const double trD = t3::ddot(Fd, C) / J;  // tr(Fdot F^-1)
-    const double L = char_length(C, J, &Mc_[9 * size_t(e)]);
+    const double L = char_length(C, J, Mc);
     const double dt = element_dt(L, cd, trD, b1, b2);
     if (dt < r.dt_min) {
       r.dt_min = dt;
@@ -296,13 +389,13 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
     for (int a = 0; a < 8; ++a)
       for (int i = 0; i < 3; ++i)
         fe[a][i] = P[3 * i] * B[3 * a] + P[3 * i + 1] * B[3 * a + 1] + P[3 * i + 2] * B[3 * a + 2];
-    const double* g = &gamma_[32 * size_t(e)];
     double ehg = 0;
     if constexpr (kAssumedStrain) {
       // co-rotational: T = R R0 maps the element axes to the current axes (F = R U)
       double R[9], T[9], q[4][3] = {}, ql[4][3], Ql[4][3];
       t3::polar_rotation(F, R);
-      const double* fr = &frame_[12 * size_t(e)];
+      double fr[12];
+      unbatch(frame_, e, 12, fr);
       t3::mul(R, fr, T);
       for (int m = 0; m < 4; ++m)
         for (int a = 0; a < 8; ++a)
@@ -389,6 +482,304 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
   return r;
 }
 
+// The loop of reduced_forces in batches of kW elements, structure of arrays: a batch's nodal
+// values are gathered into [8][3][kW] arrays, F, the stress, the stable step and the hourglass
+// forces are computed in loops over the lanes (innermost, independent: the compiler emits packed
+// SIMD code for them, the material's inline functions included), and the forces are scattered,
+// the inverted elements found and the reductions (stable step, dissipation, energies) summed
+// lane by lane in element order. Each element's arithmetic is that of reduced_forces, in the
+// same order; only contractions into fused multiply-adds and J^-2/3 (inv_cbrt_lane, within
+// 2 ulp of 1 / cbrt) round differently. The last batch is padded with the last element (its
+// lanes are computed and dropped).
+template <bool kAssumedStrain, class Mat>
+ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const double* u,
+                                                       const double* v, double* f,
+                                                       bool energies) const {
+  ElementStepResult r;
+  const double b1 = params_.bv_linear, b2 = params_.bv_quadratic;
+  const double lam_mu = lam_mu_, nubar = nubar_;
+  const int ne = num_elements();
+  const int nb = (ne + kW - 1) / kW;
+  for (int b = 0; b < nb; ++b) {
+    const int e0 = b * kW;
+    const int nl = std::min(kW, ne - e0);
+    const double* B = &B0_[size_t(b) * 24 * kW];     // [24][kW]
+    const double* g = &gamma_[size_t(b) * 32 * kW];  // [32][kW]
+    const double* Mc = &Mc_[size_t(b) * 9 * kW];     // [9][kW]
+    alignas(64) double ue[8][3][kW], ve[8][3][kW];
+    alignas(64) double rho0[kW], V[kW], kap[kW];
+    for (int l = 0; l < kW; ++l) {
+      const int e = std::min(e0 + l, ne - 1);
+      const auto& c = conn_[e];
+      for (int a = 0; a < 8; ++a) {
+        const double* pu = u + 3 * c[a];
+        const double* pv = v + 3 * c[a];
+        for (int i = 0; i < 3; ++i) {
+          ue[a][i][l] = pu[i];
+          ve[a][i][l] = pv[i];
+        }
+      }
+      rho0[l] = rho_[e];
+      V[l] = V0_[e];
+      kap[l] = kAssumedStrain ? 0.0 : kappa_[e];
+    }
+    alignas(64) double F[9][kW], Fd[9][kW];
+    for (int k = 0; k < 9; ++k) {
+      GRIP_SIMD
+      for (int l = 0; l < kW; ++l) {
+        F[k][l] = k % 4 == 0 ? 1.0 : 0.0;
+        Fd[k][l] = 0.0;
+      }
+    }
+    for (int a = 0; a < 8; ++a)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          GRIP_SIMD
+          for (int l = 0; l < kW; ++l) {
+            F[3 * i + j][l] += ue[a][i][l] * B[(3 * a + j) * kW + l];
+            Fd[3 * i + j][l] += ve[a][i][l] * B[(3 * a + j) * kW + l];
+          }
+        }
+    alignas(64) double C[9][kW], J[kW], JJ[kW], Jm23[kW];
+    GRIP_SIMD
+    for (int l = 0; l < kW; ++l) {
+      double Fl[9], Cl[9];
+      for (int k = 0; k < 9; ++k) Fl[k] = F[k][l];
+      t3::cof(Fl, Cl);
+      for (int k = 0; k < 9; ++k) C[k][l] = Cl[k];
+      J[l] = Fl[0] * Cl[0] + Fl[1] * Cl[1] + Fl[2] * Cl[2];
+      JJ[l] = J[l] * J[l];
+    }
+    // one cube root per element: J^-2/3 serves the stress, the wave speed and the energy
+    if constexpr (kHasSplit<Mat>) {
+      inv_cbrt_batch(JJ, Jm23);
+    } else {
+      for (int l = 0; l < kW; ++l) Jm23[l] = 1.0;
+    }
+    // stress (times V, with the bulk viscosity), stable step, dissipation rate
+    alignas(64) double P[9][kW], dt[kW], power[kW];
+    GRIP_SIMD
+    for (int l = 0; l < kW; ++l) {
+      double Fl[9], Cl[9], Fdl[9], Pl[9], Ml[9];
+      for (int k = 0; k < 9; ++k) {
+        Fl[k] = F[k][l];
+        Cl[k] = C[k][l];
+        Fdl[k] = Fd[k][l];
+        Ml[k] = Mc[k * kW + l];
+      }
+      const double Jl = J[l];
+      if constexpr (kHasSplit<Mat>) {
+        mat.pk1_iso(Fl, Cl, Jl, Jm23[l], Pl);
+        const double p = mat.dU(Jl);
+        for (int k = 0; k < 9; ++k) Pl[k] += p * Cl[k];
+      } else {
+        mat.pk1(Fl, Cl, Jl, Pl);
+      }
+      double Kt, Gt;
+      mat.wave_moduli(Fl, Jl, Jm23[l], Kt, Gt);
+      const double rho = rho0[l] / Jl;
+      const double cd = std::sqrt((Kt + 4.0 / 3.0 * Gt) / rho);
+      const double trD = t3::ddot(Fdl, Cl) / Jl;  // tr(Fdot F^-1)
+      const double L = char_length(Cl, Jl, Ml);
+      dt[l] = element_dt(L, cd, trD, b1, b2);
+      const double q = bulk_viscosity(rho, L, cd, trD, b1, b2);
+      power[l] = q * trD * Jl * V[l];
+      for (int k = 0; k < 9; ++k) P[k][l] = V[l] * (Pl[k] + q * Cl[k]);  // q cof(F): bulk visc.
+    }
+    alignas(64) double fe[8][3][kW];
+    for (int a = 0; a < 8; ++a)
+      for (int i = 0; i < 3; ++i) {
+        GRIP_SIMD
+        for (int l = 0; l < kW; ++l)
+          fe[a][i][l] = P[3 * i][l] * B[(3 * a) * kW + l] +
+                        P[3 * i + 1][l] * B[(3 * a + 1) * kW + l] +
+                        P[3 * i + 2][l] * B[(3 * a + 2) * kW + l];
+      }
+    alignas(64) double ehg[kW];
+    if constexpr (kAssumedStrain) {
+      // polar decomposition F = R U, lane by lane as t3::polar_rotation: a lane stops updating
+      // at the iteration where t3::polar_rotation stops; inverted lanes are not iterated
+      alignas(64) double R[9][kW];
+      int done[kW];
+      for (int l = 0; l < kW; ++l) done[l] = !(J[l] > 0.0);
+      for (int k = 0; k < 9; ++k)
+        for (int l = 0; l < kW; ++l) R[k][l] = F[k][l];
+      for (int it = 0; it < 30; ++it) {
+        alignas(64) double Rc[9][kW], d[kW], ad[kW], z[kW];
+        GRIP_SIMD
+        for (int l = 0; l < kW; ++l) {
+          double Rl[9], Cl[9];
+          for (int k = 0; k < 9; ++k) Rl[k] = R[k][l];
+          t3::cof(Rl, Cl);
+          for (int k = 0; k < 9; ++k) Rc[k][l] = Cl[k];
+          d[l] = Rl[0] * Cl[0] + Rl[1] * Cl[1] + Rl[2] * Cl[2];
+          ad[l] = std::abs(d[l]);
+        }
+        if (it < 2)
+          inv_cbrt_batch(ad, z);
+        else
+          for (int l = 0; l < kW; ++l) z[l] = 1.0;
+        int ndone = 0;
+        GRIP_SIMD
+        for (int l = 0; l < kW; ++l) {
+          double change = 0;
+          for (int k = 0; k < 9; ++k) {
+            const double rk = 0.5 * (z[l] * R[k][l] + Rc[k][l] / (z[l] * d[l]));
+            change += (rk - R[k][l]) * (rk - R[k][l]);
+            R[k][l] = done[l] ? R[k][l] : rk;
+          }
+          done[l] = done[l] | (change < 1e-22);
+          ndone += done[l];
+        }
+        if (ndone == kW) break;
+      }
+      // hourglass amplitudes q_m = sum_a gamma_ma u_a
+      alignas(64) double qm[4][3][kW];
+      for (int m = 0; m < 4; ++m)
+        for (int i = 0; i < 3; ++i)
+          for (int l = 0; l < kW; ++l) qm[m][i][l] = 0.0;
+      for (int m = 0; m < 4; ++m)
+        for (int a = 0; a < 8; ++a)
+          for (int i = 0; i < 3; ++i) {
+            GRIP_SIMD
+            for (int l = 0; l < kW; ++l) qm[m][i][l] += g[(8 * m + a) * kW + l] * ue[a][i][l];
+          }
+      const double* frb = &frame_[size_t(b) * 12 * kW];  // [12][kW]
+      alignas(64) double Z[9][kW], hm[4][3][kW];
+      GRIP_SIMD
+      for (int l = 0; l < kW; ++l) {
+        double Rl[9], fr[12], T[9], Fl[9], Cl[9], ql[4][3], Ql[4][3];
+        for (int k = 0; k < 9; ++k) {
+          Rl[k] = R[k][l];
+          Fl[k] = F[k][l];
+          Cl[k] = C[k][l];
+        }
+        for (int k = 0; k < 12; ++k) fr[k] = frb[k * kW + l];
+        // co-rotational: T = R R0 maps the element axes to the current axes
+        t3::mul(Rl, fr, T);
+        for (int m = 0; m < 4; ++m)
+          for (int k = 0; k < 3; ++k)
+            ql[m][k] = T[k] * qm[m][0][l] + T[3 + k] * qm[m][1][l] + T[6 + k] * qm[m][2][l];
+        double dG[9];
+        const double G = mat.shear_tangent(Fl, Cl, J[l], Jm23[l], dG);
+        const double Ehat = assumed_strain_hourglass(ql, fr + 9, V[l], 1.0, lam_mu, nubar, Ql);
+        ehg[l] = G * Ehat;
+        for (int m = 0; m < 4; ++m)
+          for (int k = 0; k < 3; ++k) Ql[m][k] *= G;
+        // the variation of R (reduced_forces)
+        double M[3] = {0, 0, 0};
+        for (int m = 0; m < 4; ++m) {
+          double Pm[3], pm[3];
+          for (int i = 0; i < 3; ++i) {
+            Pm[i] = fr[3 * i] * Ql[m][0] + fr[3 * i + 1] * Ql[m][1] + fr[3 * i + 2] * Ql[m][2];
+            pm[i] = fr[3 * i] * ql[m][0] + fr[3 * i + 1] * ql[m][1] + fr[3 * i + 2] * ql[m][2];
+          }
+          M[0] += Pm[1] * pm[2] - Pm[2] * pm[1];
+          M[1] += Pm[2] * pm[0] - Pm[0] * pm[2];
+          M[2] += Pm[0] * pm[1] - Pm[1] * pm[0];
+        }
+        double U[9], Y[9], Yc[9];
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            U[3 * i + j] = Rl[i] * Fl[j] + Rl[3 + i] * Fl[3 + j] + Rl[6 + i] * Fl[6 + j];
+        const double trU = U[0] + U[4] + U[8];
+        for (int k = 0; k < 9; ++k)
+          Y[k] = (k % 4 == 0 ? trU : 0.0) - 0.5 * (U[k] + U[3 * (k % 3) + k / 3]);
+        t3::cof(Y, Yc);
+        const double dY = Y[0] * Yc[0] + Y[1] * Yc[1] + Y[2] * Yc[2];
+        double w[3];
+        for (int i = 0; i < 3; ++i)
+          w[i] = (Yc[3 * i] * M[0] + Yc[3 * i + 1] * M[1] + Yc[3 * i + 2] * M[2]) / dY;
+        const double W[9] = {0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0};
+        double Zl[9];
+        t3::mul(Rl, W, Zl);
+        for (int k = 0; k < 9; ++k) Z[k][l] = Zl[k] + Ehat * dG[k];  // the variation of G_t(F)
+        for (int m = 0; m < 4; ++m)
+          for (int i = 0; i < 3; ++i)
+            hm[m][i][l] = T[3 * i] * Ql[m][0] + T[3 * i + 1] * Ql[m][1] + T[3 * i + 2] * Ql[m][2];
+      }
+      for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i) {
+          GRIP_SIMD
+          for (int l = 0; l < kW; ++l)
+            fe[a][i][l] += Z[3 * i][l] * B[(3 * a) * kW + l] +
+                           Z[3 * i + 1][l] * B[(3 * a + 1) * kW + l] +
+                           Z[3 * i + 2][l] * B[(3 * a + 2) * kW + l];
+        }
+      for (int m = 0; m < 4; ++m)
+        for (int a = 0; a < 8; ++a)
+          for (int i = 0; i < 3; ++i) {
+            GRIP_SIMD
+            for (int l = 0; l < kW; ++l) fe[a][i][l] += g[(8 * m + a) * kW + l] * hm[m][i][l];
+          }
+    } else {
+      for (int l = 0; l < kW; ++l) ehg[l] = 0.0;
+      for (int m = 0; m < 4; ++m) {
+        alignas(64) double h[3][kW];
+        for (int i = 0; i < 3; ++i)
+          for (int l = 0; l < kW; ++l) h[i][l] = 0.0;
+        for (int a = 0; a < 8; ++a)
+          for (int i = 0; i < 3; ++i) {
+            GRIP_SIMD
+            for (int l = 0; l < kW; ++l) h[i][l] += g[(8 * m + a) * kW + l] * ue[a][i][l];
+          }
+        GRIP_SIMD
+        for (int l = 0; l < kW; ++l) {
+          ehg[l] += h[0][l] * h[0][l] + h[1][l] * h[1][l] + h[2][l] * h[2][l];
+          for (int i = 0; i < 3; ++i) h[i][l] *= kap[l];
+        }
+        for (int a = 0; a < 8; ++a)
+          for (int i = 0; i < 3; ++i) {
+            GRIP_SIMD
+            for (int l = 0; l < kW; ++l) fe[a][i][l] += g[(8 * m + a) * kW + l] * h[i][l];
+          }
+      }
+      GRIP_SIMD
+      for (int l = 0; l < kW; ++l) ehg[l] *= 0.5 * kap[l];
+    }
+    alignas(64) double W[kW];
+    if (energies) {
+      GRIP_SIMD
+      for (int l = 0; l < kW; ++l) {
+        double Fl[9];
+        for (int k = 0; k < 9; ++k) Fl[k] = F[k][l];
+        if constexpr (kHasSplit<Mat>)
+          W[l] = V[l] * (mat.energy_iso(Fl, Jm23[l]) + mat.U(J[l]));
+        else
+          W[l] = V[l] * mat.energy(Fl);
+      }
+    }
+    // scatter and reductions, element by element as reduced_forces
+    for (int l = 0; l < nl; ++l) {
+      const int e = e0 + l;
+      if (!(J[l] > 0.0)) {
+        if (r.inverted < 0) {
+          r.inverted = e;
+          r.inverted_J = J[l];
+        }
+        continue;
+      }
+      if (dt[l] < r.dt_min) {
+        r.dt_min = dt[l];
+        r.dt_element = e;
+      }
+      r.viscous_power += power[l];
+      const auto& c = conn_[e];
+      for (int a = 0; a < 8; ++a) {
+        double* p = f + 3 * c[a];
+        p[0] -= fe[a][0][l];
+        p[1] -= fe[a][1][l];
+        p[2] -= fe[a][2][l];
+      }
+      if (energies) {
+        r.strain_energy += W[l];
+        r.hourglass_energy += ehg[l];
+      }
+    }
+  }
+  return r;
+}
+
 template <class Mat>
 ElementStepResult ElementBlock::full_forces(const Mat& mat, const double* u, const double* v,
                                             double* f, bool energies, bool fbar) const {
@@ -397,7 +788,8 @@ ElementStepResult ElementBlock::full_forces(const Mat& mat, const double* u, con
   const int ne = num_elements();
   for (int e = 0; e < ne; ++e) {
     const auto& c = conn_[e];
-    const double* Mc = &Mc_[9 * size_t(e)];
+    double Mc[9];
+    unbatch(Mc_, e, 9, Mc);
     double ue[8][3], ve[8][3];
     gather(c, u, ue);
     gather(c, v, ve);
@@ -537,8 +929,12 @@ ElementStepResult ElementBlock::internal_forces(const double* u, const double* v
       [&](const auto& m) {
         switch (params_.formulation) {
           case Formulation::Reduced:
+            if constexpr (kBatchedLoop<std::decay_t<decltype(m)>>)
+              if (!scalar_loop_) return reduced_forces_batched<false>(m, u, v, f, energies);
             return reduced_forces<false>(m, u, v, f, energies);
           case Formulation::AssumedStrain:
+            if constexpr (kBatchedLoop<std::decay_t<decltype(m)>>)
+              if (!scalar_loop_) return reduced_forces_batched<true>(m, u, v, f, energies);
             return reduced_forces<true>(m, u, v, f, energies);
           case Formulation::Full:
             return full_forces(m, u, v, f, energies, false);
@@ -576,7 +972,8 @@ void ElementBlock::element_fields(const double* u, double* stress6, double* ener
           };
           if (params_.formulation == Formulation::Reduced ||
               params_.formulation == Formulation::AssumedStrain) {
-            const double* B = &B0_[24 * size_t(e)];
+            double B[24];
+            unbatch(B0_, e, 24, B);
             double F[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
             for (int a = 0; a < 8; ++a)
               for (int i = 0; i < 3; ++i)
@@ -619,8 +1016,10 @@ std::vector<double> ElementBlock::reference_stable_steps() const {
         mat.wave_moduli(I, 1.0, Kt, Gt);
         for (int e = 0; e < num_elements(); ++e) {
           const double cd = std::sqrt((Kt + 4.0 / 3.0 * Gt) / rho_[e]);
-          dt[e] = element_dt(char_length(I, 1.0, &Mc_[9 * size_t(e)]), cd, 0.0, params_.bv_linear,
-                             params_.bv_quadratic);
+          double Mc[9];
+          unbatch(Mc_, e, 9, Mc);
+          dt[e] =
+              element_dt(char_length(I, 1.0, Mc), cd, 0.0, params_.bv_linear, params_.bv_quadratic);
         }
       },
       material_);

@@ -75,10 +75,20 @@ class ElementBlock {
   /// Reference volume of every element.
   const std::vector<double>& volumes() const { return V0_; }
 
+  /// The per-element scalar loop of `reduced` and `assumed_strain` instead of the batched one
+  /// (default: batched). The same results to round-off; the scalar loop is the reference of the
+  /// batched loop's tests and the loop of materials with internal state.
+  void use_scalar_loop(bool on) { scalar_loop_ = on; }
+  /// Elements per batch of the batched loops (the SIMD width in doubles of the build's target).
+  static int batch_width();
+
  private:
   template <bool kAssumedStrain, class Mat>
   ElementStepResult reduced_forces(const Mat& m, const double* u, const double* v, double* f,
                                    bool energies) const;
+  template <bool kAssumedStrain, class Mat>
+  ElementStepResult reduced_forces_batched(const Mat& m, const double* u, const double* v,
+                                           double* f, bool energies) const;
   template <class Mat>
   ElementStepResult full_forces(const Mat& m, const double* u, const double* v, double* f,
                                 bool energies, bool fbar) const;
@@ -88,13 +98,17 @@ class ElementBlock {
   ElementParams params_;
   double G0_;                      ///< small-strain shear modulus (hourglass stiffness)
   double lam_mu_ = 0, nubar_ = 0;  ///< assumed_strain: lambda / mu and nu / (1 - nu), small strain
-  std::vector<double> rho_;        ///< [e] density (mass scaling may raise it)
-  std::vector<double> V0_;         ///< [e] reference volume
-  std::vector<double> B0_;         ///< [e][8][3] volume-averaged shape-function gradients (FB)
-  std::vector<double> gamma_;      ///< [e][4][8] FB hourglass shape vectors (reduced only)
-  std::vector<double> kappa_;      ///< [e] hourglass stiffness (reduced only)
-  std::vector<double> frame_;      ///< [e][12] element axes R0 (9), 1/a_k (3), assumed_strain
-  std::vector<double> Mc_;         ///< [e][9] J0(centre)^-T, for the characteristic length
+  bool scalar_loop_ = false;
+  // B0_, gamma_, frame_ and Mc_ are stored in batches of W = batch_width() elements,
+  // component-major within a batch: [e][k] is at [e / W][k][e % W], padded to whole batches
+  // with copies of the last element, so that a batch's lanes load as one vector.
+  std::vector<double> rho_;           ///< [e] density (mass scaling may raise it)
+  std::vector<double> V0_;            ///< [e] reference volume
+  std::vector<double> B0_;            ///< [e][8][3] volume-averaged shape-function gradients (FB)
+  std::vector<double> gamma_;         ///< [e][4][8] FB hourglass shape vectors (reduced only)
+  std::vector<double> kappa_;         ///< [e] hourglass stiffness (reduced only)
+  std::vector<double> frame_;         ///< [e][12] element axes R0 (9), 1/a_k (3), assumed_strain
+  std::vector<double> Mc_;            ///< [e][9] J0(centre)^-T, for the characteristic length
   std::vector<double> mass_weights_;  ///< [e][8] integral of N_a over the reference element
   std::vector<double> gp_;  ///< [e][8][10] per Gauss point J0^-1 (9) and w det J0 (full/fbar)
 };
