@@ -1,7 +1,8 @@
 // Google Benchmark of the hex8 internal-force kernel (grip::ElementBlock::internal_forces) on a
 // 40 x 40 x 20 box (32,000 elements, 35,301 nodes; 1 mm cells), neo-Hookean rubber, for the
-// reduced, full and F-bar formulations, with and without the energies. items_per_second is
-// elements per second; the us_per_elem counter is the wall time per element (kernel only).
+// reduced, full, F-bar and assumed_strain formulations, with and without the energies, and the
+// scalar per-element loop of reduced and assumed_strain against the batched one. items_per_second
+// is elements per second; the us_per_elem counter is the wall time per element (kernel only).
 //
 // Also: a STREAM-like triad and read over arrays far larger than the last-level cache (to put
 // the kernel's bytes per element next to the single-core memory bandwidth), a clock estimate and
@@ -60,12 +61,15 @@ grip::ElementBlock make_block(grip::Formulation form) {
   return grip::ElementBlock(s.mesh.hex, s.mesh.x0.data(), grip::NeoHookean{0.5e6, 50.0e6}, p);
 }
 
-// args: formulation (0 reduced, 1 full, 2 fbar), energies (0/1)
+// args: formulation (0 reduced, 1 full, 2 fbar, 3 assumed_strain), energies (0/1), loop (0 the
+// batched loop, 1 the scalar per-element loop; reduced and assumed_strain only)
 void BM_Hex8InternalForces(benchmark::State& state) {
   const auto form = static_cast<grip::Formulation>(state.range(0));
   const bool energies = state.range(1) != 0;
+  const bool scalar = state.range(2) != 0;
   const auto& s = scene();
-  const grip::ElementBlock block = make_block(form);
+  grip::ElementBlock block = make_block(form);
+  block.use_scalar_loop(scalar);
   std::vector<double> f(s.u.size(), 0.0);
   double dt = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -85,12 +89,14 @@ void BM_Hex8InternalForces(benchmark::State& state) {
   state.counters["elements"] = ne;
   state.counters["us_per_elem"] = 1e6 * wall / (double(state.iterations()) * ne);  // wall clock
   state.counters["dt_min"] = dt;
-  static const char* names[] = {"reduced", "full", "fbar"};
-  state.SetLabel(std::string(names[state.range(0)]) + (energies ? "+energies" : ""));
+  static const char* names[] = {"reduced", "full", "fbar", "assumed_strain"};
+  state.SetLabel(std::string(names[state.range(0)]) + (energies ? "+energies" : "") +
+                 (scalar ? " scalar loop" : ""));
 }
 BENCHMARK(BM_Hex8InternalForces)
-    ->ArgNames({"form", "energies"})
-    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgNames({"form", "energies", "scalar"})
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}, {0}})
+    ->ArgsProduct({{0, 3}, {0}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
 
