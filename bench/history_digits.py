@@ -3,7 +3,9 @@
 directories that scripts/compare_histories writes (--out DIR) and prints, per scene and rank
 count, the largest difference of any numeric history value relative to the largest magnitude of
 its column over the run (so that a column passing through zero does not count as a large
-relative change), the column where it is largest, and the digits that agree, -log10 of it.
+relative change; the components _x, _y, _z of a vector share the largest magnitude of the
+three, so that a component that is zero but for rounding counts against the vector), the
+column where it is largest, and the digits that agree, -log10 of it.
 
 Usage: bench/history_digits.py DIR      (DIR: the --out of scripts/compare_histories)
 Runs from any directory; exit 0 (a report, not a check)."""
@@ -29,13 +31,21 @@ for name in sorted(os.listdir(os.path.join(top, "ref"))):
         continue
     cols = a[0]
     worst, where = 0.0, ""
+    group = lambda col: col[:-2] if col[-2:] in ("_x", "_y", "_z") else col
+    scales = {}
+    for c, col in enumerate(cols):
+        try:
+            m = max((abs(float(r[c])) for r in a[1:] if math.isfinite(float(r[c]))), default=0.0)
+        except (ValueError, IndexError):
+            continue
+        scales[group(col)] = max(scales.get(group(col), 0.0), m)
     for c, col in enumerate(cols):
         try:
             xs = [float(r[c]) for r in a[1:]]
             ys = [float(r[c]) for r in b[1:]]
         except (ValueError, IndexError):
             continue
-        scale = max((abs(x) for x in xs if math.isfinite(x)), default=0.0)
+        scale = scales[group(col)]
         if scale == 0.0:
             scale = 1.0
         for x, y in zip(xs, ys):
