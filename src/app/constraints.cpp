@@ -27,10 +27,29 @@ Amplitude amplitude_from(const Json& j, const std::string& path) {
   a.type = t == "ramp"          ? Amplitude::Type::Ramp
            : t == "smooth_step" ? Amplitude::Type::SmoothStep
            : t == "sine"        ? Amplitude::Type::Sine
+           : t == "table"       ? Amplitude::Type::Table
                                 : Amplitude::Type::Constant;
   a.start = j.at("start");
   a.end = j.at("end");
   a.frequency = j.at("frequency");
+  if (a.type == Amplitude::Type::Table) {
+    for (const char* k : {"times", "values"})
+      if (!j.contains(k))
+        throw InputError(fmt::format("{}.{}: required for a table amplitude", path, k));
+    a.times = j.at("times").get<std::vector<double>>();
+    a.values = j.at("values").get<std::vector<double>>();
+    if (a.times.size() != a.values.size())
+      throw InputError(fmt::format("{}.values: {} values for {} times (one value per time)", path,
+                                   a.values.size(), a.times.size()));
+    if (a.times.size() < 2)
+      throw InputError(fmt::format("{}.times: a table amplitude needs at least 2 points (got {})",
+                                   path, a.times.size()));
+    for (size_t k = 1; k < a.times.size(); ++k)
+      if (!(a.times[k] > a.times[k - 1]))
+        throw InputError(fmt::format("{}.times: must increase (times[{}] = {} after {})", path, k,
+                                     num(a.times[k]), num(a.times[k - 1])));
+    return a;
+  }
   if (a.type == Amplitude::Type::Sine && !(a.frequency > 0))
     throw InputError(
         fmt::format("{}.frequency: must be > 0 for a sine amplitude (got {})", path, a.frequency));

@@ -300,6 +300,11 @@ void Simulation::assemble_mass() {
     ex_->sum(&added, 1);
     added_mass_ = added;
   }
+  // the energies' round-off: W ~ M eps^2 / 2 per volume at a strain of ~5e-7
+  energy_floor_ = 0;
+  for (int e = 0; e < block_->num_elements(); ++e)
+    energy_floor_ += 1e-13 * block_->volume(e) * block_->wave_modulus(e);
+  ex_->sum(&energy_floor_, 1);
   block_->add_lumped_mass(nf_.mass.data());
   block_->release_setup_data();
   if (membranes_) membranes_->add_lumped_mass(nf_.mass.data());
@@ -477,7 +482,10 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
   const double KE = e[0], IE = e[1] + e[2];
   const double Ec = sums[11];
   const double err = ledger_.error(ls_.step, KE, IE, Ec, w);
-  if (ls_.step >= kEnergyCheckStart) {
+  // the balance is judged once the energies are above their round-off (see energy_floor_)
+  const bool judged = ls_.step >= kEnergyCheckStart &&
+                      std::max({KE, IE, std::abs(w.external_work)}) > energy_floor_;
+  if (judged) {
     res_.max_energy_error = std::max(res_.max_energy_error, err);
     if (IE > 0) res_.max_hourglass_share = std::max(res_.max_hourglass_share, e[2] / IE);
   }
@@ -575,7 +583,7 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
   for (const auto& c : constraints_) c->values(*ex_, row);
   if (thermal_) row.push_back(thermal_->totals().losses);
   emit_history(row, w_prev, last);
-  const std::string stop = watch_.energy(err, ls_.step, kEnergyCheckStart, ls_.t);
+  const std::string stop = judged ? watch_.energy(err, ls_.step, kEnergyCheckStart, ls_.t) : "";
   if (!stop.empty()) fail(stop);
 }
 

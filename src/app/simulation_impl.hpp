@@ -49,6 +49,10 @@ namespace grip {
 /// steps of a ramp the trapezoidal work has few points and the ratio is large while the
 /// absolute error is tiny (block_compress: 0.28 at step 3 for 1e-13 J, 2e-3 at step 30).
 constexpr int kEnergyCheckStart = 100;
+// and only once the largest of KE, IE and |external work| is above energy_floor_ = 1e-13 sum_e
+// V_e (K + 4/3 G)_e, the strain energy of a strain of about 5e-7: below it the strain energy
+// (a difference of O(1) invariants) and the balance are round-off (a slow ramp of a stiff body
+// can take thousands of steps to get there).
 
 // The state of the loop that carries from one step to the next besides the nodal fields and
 // the objects' own state: what a checkpoint holds, by name.
@@ -155,6 +159,7 @@ class Simulation {
   // thermal (built only when scene.thermal.enabled)
   std::unique_ptr<ThermalCoupling> thermal_;
   double dt_reference_ = 0;  ///< stable step of the reference configuration (warnings)
+  double energy_floor_ = 0;  ///< J: the balance is not judged below it (kEnergyCheckStart)
   double body_size_ = 0;     ///< largest extent of the mesh's bounding box (warnings)
   ElementStepResult elem_;
   LoopState ls_;

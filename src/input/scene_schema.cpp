@@ -12,15 +12,19 @@ SchemaNode amplitude_schema() {
       "Time history multiplying the value: `constant` (1), `ramp` (linear from 0 at `start` to "
       "1 at `end`), `smooth_step` (10s^3 - 15s^4 + 6s^5 with s = (t - start)/(end - start), "
       "zero velocity and acceleration at both ends, as Abaqus' SMOOTH STEP), `sine` "
-      "(sin(2 pi frequency (t - start)) from `start` on, 0 before).");
-  a.add("type",
-        enum_node("Amplitude shape.", {"constant", "ramp", "smooth_step", "sine"}, "constant"));
+      "(sin(2 pi frequency (t - start)) from `start` on, 0 before), `table` (piecewise linear "
+      "through the points (times[i], values[i]), held at the first value before the first time "
+      "and at the last after the last, as Abaqus' tabular amplitude).");
+  a.add("type", enum_node("Amplitude shape.", {"constant", "ramp", "smooth_step", "sine", "table"},
+                          "constant"));
   a.add("start", real_node("Time at which the ramp starts.", 0.0).non_negative().units("s"));
   a.add("end", real_node("Time at which the ramp reaches 1 (must be > start).", 0.0)
                    .non_negative()
                    .units("s"));
   a.add("frequency",
         real_node("(grip) sine: frequency (must be > 0).", 0.0).non_negative().units("Hz"));
+  a.add("times", real_list_node("table: the times of the points, increasing.").units("s"));
+  a.add("values", real_list_node("table: the amplitude at each of `times` (same length)."));
   return a;
 }
 

@@ -218,7 +218,7 @@ TEST(Validate, UnknownKeyAtEveryDepth) {
                        "      type: rigid_plate\n      amplitude: {type: ramp, finish: 1}\n");
   EXPECT_EQ(msg,
             "scene.constraints.top_plate.amplitude.finish: unknown key (expected one of: type, "
-            "start, end, frequency)");
+            "start, end, frequency, times, values)");
 }
 
 TEST(Validate, WrongTypes) {
