@@ -126,7 +126,11 @@ void RigidBody::impose(const StepTimes& st, NodalFields& nf, NodeExchange& ex, b
   const double amp = s_.amplitude(st.t);
   for (int d = 0; d < 3; ++d) {
     V_prev_[d] = V_[d];
-    V_[d] = s_.fixed[d] ? 0.0 : V_[d] + st.dt_avg * (FM[d] + amp * s_.force[d]) / mass_;
+    // a damper -c V on the free translations, centred in time (c dt / 2m from both ends)
+    const double h = 0.5 * st.dt_avg * s_.damping / mass_;
+    V_[d] = s_.fixed[d]
+                ? 0.0
+                : (V_[d] * (1 - h) + st.dt_avg * (FM[d] + amp * s_.force[d]) / mass_) / (1 + h);
   }
   w_prev_ = w_;
   if (s_.free_spin)
@@ -250,6 +254,7 @@ std::vector<std::unique_ptr<Constraint>> build_rigid_bodies(const Json& bodies,
       s.fixed[c == "x" ? 0 : c == "y" ? 1 : 2] = true;
     }
     s.added_mass = b.at("mass");
+    s.damping = b.at("damping");
     s.amplitude = amplitude_from(b.at("amplitude"), path + ".amplitude");
     const Json& sp = b.at("spin");
     s.free_spin = sp.at("type") == "free";

@@ -22,6 +22,7 @@ namespace grip {
 /// so that the body does not drift outward as a linearised rotation would.
 ///
 ///   translation (free components): M (V(n+1/2) - V(n-1/2)) / dt_avg = sum_i f_i + F amp(t)
+///                                  - c (V(n+1/2) + V(n-1/2)) / 2   (c: `damping`)
 ///   spin (free):        I (w(n+1/2) - w(n-1/2)) / dt_avg = a . sum_i (x_i - c) x f_i + T amp_s(t)
 ///   spin (prescribed):  w(n+1/2) = w0 amp_s(t + dt/2)
 ///
@@ -42,6 +43,7 @@ class RigidBody : public Constraint {
     double force[3] = {0, 0, 0};
     bool fixed[3] = {false, false, false};
     double added_mass = 0;
+    double damping = 0;   ///< N s/m, a damper on the free translations
     Amplitude amplitude;  ///< of the force
     bool free_spin = false;
     double angular_velocity = 0;  ///< prescribed spin rate (times spin_amplitude)

@@ -260,6 +260,14 @@ SchemaNode rigid_body_schema() {
   b.add("mass", real_node("Mass added to the body's nodes' mass (a rim, a hub).", 0.0)
                     .non_negative()
                     .units("kg"));
+  b.add("damping",
+        real_node("(grip) A viscous damper on the free translations, force -damping * V (the "
+                  "damper of a suspension, to settle the bounce of a tire loaded by force "
+                  "control; no force at rest). Its dissipation is negative external work of "
+                  "the body's reaction.",
+                  0.0)
+            .non_negative()
+            .units("N s/m"));
   b.add("amplitude", amplitude_schema());
   SchemaNode sp = map_node("The spin about the axis.");
   sp.add("type", enum_node("`prescribed`: the spin rate follows angular_velocity * amplitude(t); "

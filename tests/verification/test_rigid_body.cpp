@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "app/simulation.hpp"
 #include "tests/support/record.hpp"
@@ -119,4 +120,31 @@ TEST(RigidBody, PrescribedSpinUpWorkIsTheKineticEnergy) {
   EXPECT_LT(std::abs(r.final_value("energy_error")), 1e-6);
   grip::test::record("prescribed spin-up", "external work / KE - 1",
                      r.final_value("external_work") / KE - 1, 1e-6);
+}
+
+// 4. A damper on the free translations: a free body started at V0 slows as V0 exp(-c t / M)
+//    (M the body's mass), so it travels V0 tau (1 - exp(-t / tau)), tau = M / c, and the
+//    damper's work (the body's reaction: external work) is the kinetic energy lost, 1/2 M V0^2
+//    (exp(-2 t / tau) - 1). The centred damper's error is of second order in dt / tau:
+//    tolerance 3 (dt / tau)^2 of the travel and of the energy (dt / tau = 2e-3 here; measured
+//    1.2e-6 and 2.5e-6).
+TEST(RigidBody, TranslationDamperSlowsTheBodyExponentially) {
+  const double M = kRho * 0.02 * 0.02 * 0.01, tau = 0.01, c = M / tau, T = 0.05;
+  const grip::Json s = block(R"({"wheel": {"nodes": "all", "axis": [0, 0, 1], "damping": )" +
+                                 std::to_string(c) + R"(, "spin": {"type": "free"}}})",
+                             R"({"type": "rotation", "axis": [0, 0, 1], "point": [0, 0, 0.005],
+      "angular_velocity": 0.0, "velocity": [1.0, 0, 0]})",
+                             T);
+  const grip::RunResult r = run(s);
+  const double travel = tau * (1 - std::exp(-T / tau));
+  const double work = 0.5 * M * (std::exp(-2 * T / tau) - 1);
+  const double tol = 3 * std::pow(r.dt_initial / tau, 2);
+  std::printf("  dt / tau = %.3g, travel error %.3g, work error %.3g\n", r.dt_initial / tau,
+              r.final_value("displacement_wheel_x") / travel - 1,
+              r.final_value("external_work") / work - 1);
+  EXPECT_NEAR(r.final_value("displacement_wheel_x"), travel, tol * travel);
+  EXPECT_NEAR(r.final_value("external_work"), work, tol * std::abs(work));
+  EXPECT_LT(r.max_energy_error, tol);  // the trapezoidal work of the reaction, O(dt^2) too
+  grip::test::record("translation damper", "travel / closed form - 1",
+                     r.final_value("displacement_wheel_x") / travel - 1, tol);
 }
