@@ -1,0 +1,89 @@
+// Requirement: the measurements of verification_test_coarse_mesh_sliding (mu_eff and the nodal
+// normal forces contact_pressure_nodal * contact_area_nodal of the frames) are the same on 2
+// ranks as on 1, to 1e-10 of their scale, for the two formulations that the other 2-rank tests
+// do not run (assumed_strain, with its co-rotational stabilisation, and full). The scene is the
+// sliding block of inputs/examples/block_slide.yaml (Coulomb, mu = 0.6, 6000 1/s) cut at 8 ms:
+// pressed, and the road sliding from 3 ms with part of the bottom slipping. Both runs happen
+// inside this 2-rank job: the reference with a serial communicator on each process.
+#include <gtest/gtest.h>
+
+#include <Tpetra_Core.hpp>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "app/simulation.hpp"
+#include "tests/support/fields_reader.hpp"
+#include "tests/support/record.hpp"
+
+namespace {
+
+grip::Json sliding_scene(const std::string& form) {
+  grip::Json s =
+      grip::read_scene_file(std::string(GRIP_SOURCE_DIR) + "/inputs/examples/block_slide.yaml");
+  s["element"] = {{"formulation", form}};
+  s["contact"]["friction"]["k"] = 0.0;
+  s["damping"]["mass_proportional"] = 6000.0;
+  s["time"]["end"] = 0.008;
+  s["output"]["field_interval"] = 0.002;
+  s["output"]["fields"] = {"contact_pressure_nodal", "contact_area_nodal", "contact_status"};
+  return s;
+}
+
+// the nodal normal forces of every frame, one after the other
+std::vector<double> node_forces(const std::string& dir) {
+  const grip_test::Frames f =
+      grip_test::read_frames(dir + "/fields.h5", {"contact_pressure_nodal", "contact_area_nodal"});
+  std::vector<double> out;
+  for (size_t k = 0; k < f.time.size(); ++k)
+    for (size_t i = 0; i < f.fields[0][k].size(); ++i)
+      out.push_back(f.fields[0][k][i] * f.fields[1][k][i]);
+  return out;
+}
+
+class SlidingRanks : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SlidingRanks, MuEffAndNodalForcesEqualOneRank) {
+  const int rank = Tpetra::getDefaultComm()->getRank();
+  const grip::Json scene = grip::resolve_scene(sliding_scene(GetParam()));
+  const std::string base = std::string(GRIP_BINARY_DIR) + "/test_tmp/sliding_ranks_" + GetParam();
+  grip::RunOptions serial;
+  serial.serial = true;
+  serial.output_dir = base + "_serial_" + std::to_string(rank);  // one directory per process
+  const grip::RunResult one = grip::run_scene(scene, serial);
+  grip::RunOptions dist;
+  dist.output_dir = base + "_2ranks";
+  const grip::RunResult two = grip::run_scene(scene, dist);
+  EXPECT_EQ(one.ranks, 1);
+  EXPECT_EQ(two.ranks, 2);
+  ASSERT_EQ(one.history.size(), two.history.size());
+  const int cm = one.column("mu_eff"), cn = one.column("normal_force");
+  double worst_mu = 0;
+  for (size_t r = 0; r < one.history.size(); ++r)
+    worst_mu = std::max(worst_mu, std::abs(one.history[r][cm] - two.history[r][cm]));
+  EXPECT_LE(worst_mu, 1e-10 * 0.6);
+  // not vacuous: the block is pressed and the road drags it
+  EXPECT_NEAR(one.final_value("normal_force"), 120.0, 5.0);
+  EXPECT_GT(one.final_value("mu_eff"), 0.05);
+  EXPECT_NEAR(two.history.back()[cn], one.history.back()[cn], 1e-10 * 120.0);
+  if (rank == 0) {  // the 2-rank fields.h5 is written by rank 0
+    const std::vector<double> f1 = node_forces(serial.output_dir),
+                              f2 = node_forces(dist.output_dir);
+    ASSERT_EQ(f1.size(), f2.size());
+    ASSERT_FALSE(f1.empty());
+    const double scale = *std::max_element(f1.begin(), f1.end());
+    EXPECT_GT(scale, 1.0);  // the frames carry the contact forces (about 1.7 N a node)
+    double worst = 0;
+    for (size_t i = 0; i < f1.size(); ++i) worst = std::max(worst, std::abs(f1[i] - f2[i]));
+    EXPECT_LE(worst, 1e-10 * scale);
+    grip::test::record("sliding block 1 rank vs 2 ranks, " + GetParam(),
+                       "worst nodal normal force difference / largest", worst / scale, 1e-10);
+  }
+  grip::test::record("sliding block 1 rank vs 2 ranks, " + GetParam(),
+                     "worst mu_eff difference / mu", worst_mu / 0.6, 1e-10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formulations, SlidingRanks, ::testing::Values("assumed_strain", "full"));
+
+}  // namespace
