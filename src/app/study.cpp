@@ -133,9 +133,18 @@ Json validate_study(Json s) {
   }
   if (!s.contains("quantity")) throw InputError("study.quantity: required ({column: NAME})");
   Json& q = s["quantity"];
-  only_keys(q, "study.quantity", {"column", "at", "from", "to", "offset"});
+  only_keys(q, "study.quantity", {"column", "at", "from", "to", "offset", "scale", "name"});
   if (!q.contains("column") || !q.at("column").is_string())
     throw InputError("study.quantity.column: required (a history.csv column)");
+  // scale: a derived quantity proportional to the column (e.g. a displacement 2 W / (p A) from
+  // an energy W), named by `name` in the table and the plot
+  if (!q.contains("scale")) q["scale"] = 1.0;
+  if (number(q, "scale", "study.quantity") == 0.0)
+    throw InputError("study.quantity.scale: must not be 0");
+  if (!q.contains("name")) q["name"] = q.at("column");
+  if (!q.at("name").is_string() || q.at("name").get<std::string>().empty())
+    throw InputError(fmt::format("study.quantity.name: must be a non-empty text (got {})",
+                                 describe(q.at("name"))));
   if (!q.contains("at")) q["at"] = "final";
   const std::string at = q.at("at").is_string() ? q.at("at").get<std::string>() : "";
   if (at != "final" && at != "mean" && at != "max" && at != "min")
@@ -214,8 +223,8 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
       output_override.empty() ? st.at("output").get<std::string>() : output_override;
   const Json& sweep = st.at("sweep");
   const Json& q = st.at("quantity");
-  const std::string column = q.at("column"), at = q.at("at");
-  const double from = q.at("from"), to = q.at("to"), offset = q.at("offset");
+  const std::string column = q.at("column"), at = q.at("at"), name = q.at("name");
+  const double from = q.at("from"), to = q.at("to"), offset = q.at("offset"), scale = q.at("scale");
   const size_t n = sweep.begin()->size();
   const std::vector<std::string> shown = varying_keys(sweep);
   // validate every variant before running any (a bad value stops the study at once)
@@ -270,7 +279,7 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
           throw InputError(fmt::format("study.quantity: no history row in [{}, {}] s", from, to));
         row.value = at == "mean" ? acc / m : acc;
       }
-      row.value -= offset;
+      row.value = scale * (row.value - offset);
     } catch (const NumericalFailure& e) {
       row.status = "numerical_failure";
       code = 3;
@@ -278,7 +287,7 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
     }
     if (root)
       fmt::print(stderr, "study: run {}/{} ({}): {:.2f} s, {} steps, {} = {:.8g}\n", i + 1, n,
-                 row.label, row.wall, row.steps, column, row.value);
+                 row.label, row.wall, row.steps, name, row.value);
   }
   // the refinement series: every run, or the runs sharing a value of the series key
   const std::string series_key = st.value("series", std::string());
@@ -348,8 +357,8 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
       const Row& r = rows[i];
       f << "run_" << i;
       for (const auto& [k, v] : sweep.items()) f << "," << csv_field(as_text(v[i]));
-      f << fmt::format(",{:.6g},{},{},{:.12g},{},{},{},{}\n", r.wall, r.steps, column, r.value,
-                       std::isfinite(r.error) ? fmt::format("{:.6e}", r.error) : "",
+      f << fmt::format(",{:.6g},{},{},{:.12g},{},{},{},{}\n", r.wall, r.steps, csv_field(name),
+                       r.value, std::isfinite(r.error) ? fmt::format("{:.6e}", r.error) : "",
                        std::isfinite(r.order) ? fmt::format("{:.4g}", r.order) : "",
                        verdict_name(verdicts[r.series].verdict), r.status);
     }
@@ -358,7 +367,10 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
     std::filesystem::rename(csv + ".tmp", csv);
     // what the plot needs besides the table: title, the keys that vary, the reference
     Json meta = {{"title", st.at("title")},
-                 {"quantity", column},
+                 {"quantity", name},
+                 {"column", column},
+                 {"scale", scale},
+                 {"offset", offset},
                  {"varying_keys", shown},
                  {"series", series_key},
                  {"reference",
@@ -376,12 +388,12 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
                                      {"reason", verdicts[s].reason}});
     std::ofstream(out + "/study.json") << meta.dump(2) << "\n";
     if (reported)
-      fmt::print(stderr, "study: reference {} = {:.10g} ({}); table {}\n", column, vref, type, csv);
+      fmt::print(stderr, "study: reference {} = {:.10g} ({}); table {}\n", name, vref, type, csv);
     else
       fmt::print(stderr,
                  "study: NOT CONVERGED: the reference ({} = {:.10g}, {}) is not a converged "
                  "value, so no errors are reported; table {}\n",
-                 column, vref, type, csv);
+                 name, vref, type, csv);
     // the plot: scripts/plot_study (matplotlib); a missing Python is a warning, not a failure
     const std::string cmd = fmt::format(
         "/usr/bin/python3 '{}/scripts/plot_study' '{}' > /dev/null 2>&1", GRIP_SOURCE_DIR, csv);

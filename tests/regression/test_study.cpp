@@ -1,9 +1,9 @@
 // Requirement: `grip study` sweeps a key of a scene, takes the error of a
-// history quantity against an analytic value, the finest run or its Richardson extrapolation,
-// and writes study.csv (label, swept keys, wall_time_s, steps, quantity, value, error,
-// observed_order, converged, status); a series that does not converge gets no errors against
-// a reference taken from its runs; swept values may be lists (applied as the key's list value);
-// bad study files are input errors naming the key. The scene: the 1-D wave of
+// history quantity (optionally scaled and named) against an analytic value, the finest run or its
+// Richardson extrapolation, and writes study.csv (label, swept keys, wall_time_s, steps, quantity,
+// value, error, observed_order, converged, status); a series that does not converge gets no errors
+// against a reference taken from its runs; swept values may be lists (applied as the key's list
+// value); bad study files are input errors naming the key. The scene: the 1-D wave of
 // inputs/studies/scenes/wave_1d.yaml, whose drive does the work rho c A v0^2 t exactly.
 #include <gtest/gtest.h>
 
@@ -119,6 +119,43 @@ TEST(Study, FinestAndRichardsonReferences) {
   EXPECT_EQ(rows[1][7], "");
   EXPECT_NEAR(std::stod(rows[2][7]), 1.0, 0.1);
   EXPECT_EQ(rows[3][7], "");
+}
+
+// quantity.scale and quantity.name: the value is scale * (column - offset), named in the table
+// and study.json; an analytic reference in the scaled units gives the errors of the unscaled
+// study (the work in microjoules, less 0.1 uJ, against 1.7 uJ).
+TEST(Study, ScaledQuantityHasTheErrorsOfTheColumn) {
+  const std::string sweep = R"(  sweep:
+    scene.mesh.cells: ["[1,1,25]", "[1,1,50]"]
+)";
+  const std::string plain = write_study("plain.yaml", sweep + R"(  quantity: {column: external_work}
+  reference: {type: analytic, value: 1.8e-6}
+)");
+  const std::string scaled = write_study("scaled.yaml", sweep + R"q(  quantity:
+    {column: external_work, scale: 1.0e6, offset: 1.0e-7, name: "work (uJ)"}
+  reference: {type: analytic, value: 1.7}
+)q");
+  ASSERT_EQ(grip::run_study(plain, (kDir / "plain_out").string(), true), 0);
+  ASSERT_EQ(grip::run_study(scaled, (kDir / "scaled_out").string(), true), 0);
+  const auto a = read_csv(kDir / "plain_out" / "study.csv");
+  const auto b = read_csv(kDir / "scaled_out" / "study.csv");
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 3u);
+  for (size_t i = 1; i < 3; ++i) {
+    EXPECT_EQ(b[i][4], "work (uJ)");
+    // 1e6 (W - 1e-7 J): the value column to its 12 printed digits
+    EXPECT_NEAR(std::stod(b[i][5]), 1e6 * (std::stod(a[i][5]) - 1e-7), 1e-9);
+    // |1e6 (W - 1e-7) - 1.7| / 1.7 = |W - 1.8e-6| / 1.7e-6: the plain error times 18/17
+    EXPECT_NEAR(std::stod(b[i][6]), std::stod(a[i][6]) * 18.0 / 17.0, 1e-5 * std::stod(a[i][6]));
+    EXPECT_GT(std::stod(a[i][6]), 1e-5);  // not vacuous: the errors are not zero
+  }
+  std::ifstream meta(kDir / "scaled_out" / "study.json");
+  std::stringstream text;
+  text << meta.rdbuf();
+  const grip::Json m = grip::Json::parse(text.str());
+  EXPECT_EQ(m.at("quantity"), "work (uJ)");
+  EXPECT_EQ(m.at("column"), "external_work");
+  EXPECT_EQ(m.at("scale"), 1.0e6);
 }
 
 // The coarsest mesh of the wave lies before the asymptotic range: the work changes by 2.4e-10
@@ -269,6 +306,27 @@ TEST(Study, InputErrorsNameTheKey) {
   reference: {type: finest, order: 2}
 )")),
             "study.reference.ratio: required with order (the observed order needs both)");
+  EXPECT_EQ(input_error(write_study("e9.yaml", R"(  sweep:
+    scene.mesh.cells: ["[1,1,10]"]
+  quantity: {column: time, scale: 0}
+)")),
+            "study.quantity.scale: must not be 0");
+  EXPECT_EQ(input_error(write_study("e10.yaml", R"(  sweep:
+    scene.mesh.cells: ["[1,1,10]"]
+  quantity: {column: time, scale: big}
+)")),
+            "study.quantity.scale: must be a number (got 'big')");
+  EXPECT_EQ(input_error(write_study("e11.yaml", R"(  sweep:
+    scene.mesh.cells: ["[1,1,10]"]
+  quantity: {column: time, name: 12}
+)")),
+            "study.quantity.name: must be a non-empty text (got 12)");
+  EXPECT_EQ(input_error(write_study("e12.yaml", R"(  sweep:
+    scene.mesh.cells: ["[1,1,10]"]
+  quantity: {column: time, factor: 2}
+)")),
+            "study.quantity.factor: unknown key (expected one of: column, at, from, to, offset, "
+            "scale, name)");
   // a swept value the scene schema refuses stops the study before any run
   const std::string bad = write_study("e6.yaml", R"(  sweep:
     scene.time.dt_safety: [0.5, 2.0]
