@@ -2,8 +2,9 @@
 """The plot scripts of scripts/ are tools for users' runs.
 
 Runs a tiny sliding block (4 x 4 x 2 cells, 4 ms, about a second) on 1 and on 2 ranks, the
-same block without its contact block, and a three-run study of the 1-D wave (on 2 ranks); then, from another
-directory (the work directory's `elsewhere/`, so that no path is relative to the repository),
+same block without its contact block, and a six-run study of the 1-D wave (two series, a scaled
+and named quantity; on 2 ranks); then, from another directory (the work directory's
+`elsewhere/`, so that no path is relative to the repository),
 runs every user plot script and checks:
   - plot_pressure and plot_energy_map on the runs: exit 0, the PNG in the run's directory by
     default, at -o FILE and in -o DIR; the title's facts on stdout (frame time, area method);
@@ -16,7 +17,7 @@ runs every user plot script and checks:
     run, a frame the run does not have, and a run directory given to plot_study.
 Usage: test_plot_scripts.py GRIP_EXECUTABLE WORK_DIR MPIEXEC
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
-import os, re, shutil, subprocess, sys, textwrap
+import csv, json, os, re, shutil, subprocess, sys, textwrap
 
 grip, work, mpiexec = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2]), sys.argv[3]
 scripts = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
@@ -165,14 +166,24 @@ with open(study, "w") as f:
           title: wave, three meshes
           scene: {src}/inputs/studies/scenes/wave_1d.yaml
           sweep:
-            scene.mesh.cells: ["[1,1,50]", "[1,1,100]", "[1,1,200]"]
-          quantity: {{column: external_work, at: final}}
+            scene.mesh.cells: ["[1,1,50]", "[1,1,100]", "[1,1,200]", "[1,1,50]", "[1,1,100]", "[1,1,200]"]
+            scene.element.formulation: [reduced, reduced, reduced, full, full, full]
+          series: scene.element.formulation
+          quantity: {{column: external_work, at: final, scale: 1.0e6, name: work (uJ)}}
           reference: {{type: finest, order: 1, ratio: 2}}
           output: {work}/study
         """))
 r = sh([mpiexec, "-np", "2", grip, "study", study])  # the study on 2 ranks
 check(r.returncode == 0 and os.path.isfile(f"{work}/study/study.png"),
       f"grip study on 2 ranks writes study.png (exit {r.returncode}) {r.stderr.strip()[-300:]}")
+# two series, and the scaled quantity: the work of the drive in uJ (exact 1.8 uJ, within 1e-3
+# on these meshes) under its name, on 2 ranks
+rows = list(csv.DictReader(open(f"{work}/study/study.csv"))) if r.returncode == 0 else []
+meta = json.load(open(f"{work}/study/study.json")) if r.returncode == 0 else {}
+check(len(rows) == 6 and all(x["quantity"] == "work (uJ)" and abs(float(x["value"]) - 1.8) < 1.8e-3
+                             for x in rows) and len(meta.get("convergence", [])) == 2,
+      f"grip study on 2 ranks: scaled, named quantity and two series "
+      f"({[(x['quantity'], x['value']) for x in rows]})")
 os.remove(f"{work}/study/study.png")
 r = sh([f"{scripts}/plot_study", f"{work}/study"])
 check(r.returncode == 0 and os.path.isfile(f"{work}/study/study.png"),
