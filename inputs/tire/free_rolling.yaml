@@ -19,7 +19,7 @@ scene:
       C10: 0.8e6
       bulk_modulus: 80.0e6
       viscoelastic: {g: [0.10, 0.12, 0.13, 0.13, 0.10], tau: [1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]}
-    carcass_rubber: {model: neo_hookean, density: 1100.0, C10: 1.0e6, bulk_modulus: 100.0e6}
+    carcass_rubber: {model: neo_hookean, density: 1100.0, C10: 1.6e6, bulk_modulus: 160.0e6}
   parts:
     tread: {elements: tread, material: tread_rubber, formulation: reduced}
     carcass: {elements: carcass, material: carcass_rubber, formulation: reduced}

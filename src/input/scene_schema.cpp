@@ -180,7 +180,11 @@ SchemaNode element_schema() {
         enum_node("`reduced`: 1-point with Flanagan-Belytschko hourglass control (C3D8R); "
                   "`full`: 2x2x2 Gauss; `fbar`: 2x2x2 with F-bar (near-incompressible rubber); "
                   "`assumed_strain`: 1-point with co-rotational assumed-strain stabilisation from "
-                  "the material's current moduli (Belytschko-Bindeman ASQBI; no coefficient).",
+                  "the material's current moduli (Belytschko-Bindeman ASQBI; no coefficient; "
+                  "about 1.8 times reduced's cost; for sliding blocks on coarse meshes it "
+                  "matches fbar, see docs/formulations.md). The default stays `reduced`: "
+                  "assumed_strain misses two of its coarse-mesh accuracy targets "
+                  "(docs/verification.md).",
                   {"reduced", "full", "fbar", "assumed_strain"}, "reduced"));
   e.add("hourglass_stiffness",
         real_node("reduced: Flanagan-Belytschko stiffness coefficient (as LS-DYNA's QM for "
