@@ -67,6 +67,12 @@ add_test(NAME regression_tire_plot
                  $<TARGET_FILE:grip> ${PROJECT_BINARY_DIR}/test_tmp/tire_plot
                  ${MPIEXEC_EXECUTABLE})
 set_tests_properties(regression_tire_plot PROPERTIES LABELS regression TIMEOUT 300 PROCESSORS 2)
+# scripts/tire_footprint and scripts/tire_rolling_report on coarse static and rolling tire runs,
+# from another directory: figures, PNG, --json, refusals (exit 2).
+add_test(NAME regression_tire_scripts
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/test_tire_scripts.py
+                 $<TARGET_FILE:grip> ${PROJECT_BINARY_DIR}/test_tmp/tire_scripts)
+set_tests_properties(regression_tire_scripts PROPERTIES LABELS regression TIMEOUT 300)
 # SIGTERM / SIGINT sent to a running grip (1 process; mpiexec -np 2): exit code, summary status,
 # last history row and frame, checkpoint, and a --restart from it.
 add_test(NAME regression_signals
