@@ -162,9 +162,9 @@ TEST(AssumedStrain, PureBendingEnergyIsExact) {
 // force must be -dE/du, including the variation of the co-rotation R and of the current shear
 // modulus G_t(F) (without the R term the assumed-strain block of test_energy_free_vibration.cpp
 // had a 1.0 % energy error, with R but the moduli not differentiated 0.50 %). Checked for the
-// three materials. The stabilisation's part is isolated by subtracting the same element with `reduced` at hourglass_stiffness 0 (the
-// same 1-point stress). Central differences, step 1e-7 of the element size: truncation and
-// rounding ~1e-8 of the force; bound 1e-6.
+// three materials. The stabilisation's part is isolated by subtracting the same element with
+// `reduced` at hourglass_stiffness 0 (the same 1-point stress). Central differences, step 1e-7 of
+// the element size: truncation and rounding ~1e-8 of the force; bound 1e-6.
 TEST(AssumedStrain, HourglassForceIsTheEnergyGradient) {
   const double X[8][3] = {{0, 0, 0},
                           {0.011, 0.0005, -0.001},
