@@ -143,11 +143,16 @@ void run_series(const Material& m) {
           grip::test::record(cs, q, r.ratio - 1, 0.05)
               .level("elements through the thickness", n)
               .note(rubber_short ? "target 5 %: not met" : "the required 5 %");
-          if (slenderness == 4.0)
+          if (slenderness == 4.0 && rubber_short)
             grip::test::record(cs, "tip deflection / converged 3-D - 1",
-                               r.ratio / m.converged_3d_l4 - 1, rubber_short ? 0.05 : NAN)
+                               r.ratio / m.converged_3d_l4 - 1, 0.05)
                 .level("elements through the thickness", n)
-                .note(rubber_short ? "target 5 %: not met" : "");
+                .note("target 5 %: not met");
+          else if (slenderness == 4.0)
+            grip::test::record(cs, "tip deflection / converged 3-D - 1",
+                               r.ratio / m.converged_3d_l4 - 1, NAN)
+                .info()
+                .level("elements through the thickness", n);
         } else {
           grip::test::record(cs, q, r.ratio - 1, NAN)
               .info()

@@ -75,9 +75,9 @@ TEST(CoarseMeshBlock, BondedBlockUnderPressure) {
       if (std::string(form) == "assumed_strain") {
         // regression bounds of the measured accuracy (the 2 % target at 4^3 is missed)
         EXPECT_NEAR(uc / kConverged, 1.0, n == 4 ? 0.04 : 0.02);
-        grip::test::record(cs, "u_c / converged - 1", uc / kConverged - 1, n == 4 ? 0.02 : NAN)
+        grip::test::record(cs, "u_c / converged - 1", uc / kConverged - 1, 0.02)
             .level("cells per edge", n)
-            .note(n == 4 ? "target 2 % at 4^3: not met" : "");
+            .note(n == 4 ? "target 2 % at 4^3: not met" : "asserted: 2 % at 8^3");
       } else {
         grip::test::record(cs, "u_c / converged - 1", uc / kConverged - 1, NAN)
             .info()
