@@ -150,20 +150,4 @@ MembraneStepResult MembraneBlock::add_forces(const double* x0, const double* u, 
   return r;
 }
 
-double MembraneBlock::cord_force(const double* x0, const double* u, int q, int l) const {
-  const auto& c = quads_[q];
-  const int nl = num_layers_;
-  double sum = 0;
-  for (int p = 0; p < 4; ++p) {
-    const double* o = &gp_[((size_t(q) * 4 + p) * nl + l) * 5];
-    double t[3] = {};
-    for (int a = 0; a < 4; ++a)
-      for (int d = 0; d < 3; ++d) t[d] += o[1 + a] * (x0[3 * c[a] + d] + u[3 * c[a] + d]);
-    const double E = 0.5 * (dot(t, t) - 1.0);
-    const double k = E < 0 ? k_[l] * cf_[l] : k_[l];
-    sum += 0.25 * k * E * std::sqrt(dot(t, t));
-  }
-  return sum;
-}
-
 }  // namespace grip

@@ -60,9 +60,6 @@ class MembraneBlock {
   void add_stiffness_row_sums(double* rows) const;
   /// f -= f_int(u) (f is the residual force, f_ext - f_int); energies: the stored energy.
   MembraneStepResult add_forces(const double* x0, const double* u, double* f, bool energies) const;
-  /// Per quad and layer: the cord force per unit reference width S |t| (N/m) at the quad centre
-  /// (mean over its Gauss points), for tests and output.
-  double cord_force(const double* x0, const double* u, int quad, int layer) const;
 
  private:
   std::vector<std::array<int, 4>> quads_;

@@ -60,7 +60,6 @@ Membranes::Membranes(const Json& membranes, const Mesh& mesh, const LocalMesh& l
     } catch (const std::invalid_argument& e) {
       throw InputError(fmt::format("{}: {} of surface '{}'", path, e.what(), surface));
     }
-    mass_per_area_.push_back(mpa);
   }
   energy_.assign(entries_.size(), 0.0);
 }
@@ -89,12 +88,6 @@ double Membranes::add_forces(const double* x0, const double* u, double* f, bool 
     total += r.strain_energy;
   }
   return total;
-}
-
-double Membranes::mass() const {
-  double m = 0;
-  for (size_t k = 0; k < entries_.size(); ++k) m += mass_per_area_[k] * entries_[k].block->area();
-  return m;
 }
 
 }  // namespace grip

@@ -32,13 +32,10 @@ class Membranes {
   /// f -= f_int; with energies, energy() holds each entry's stored energy (this rank's share)
   double add_forces(const double* x0, const double* u, double* f, bool energies);
   const std::vector<double>& energy() const { return energy_; }
-  /// total mass of this rank's quads
-  double mass() const;
 
  private:
   std::vector<Entry> entries_;
   std::vector<double> energy_;
-  std::vector<double> mass_per_area_;
 };
 
 }  // namespace grip
