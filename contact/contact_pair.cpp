@@ -174,6 +174,7 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
                                  const Assemble& assemble) {
   ContactTotals tot;
   const int ns = num_slave();
+  const RigidSurface::Motion motion = master_.at(t);
   // 1. gaps, master normals and velocities of every local slave node (ghosts too: the faces
   //    of this rank need the contact status of all their nodes)
   for (int s = 0; s < ns; ++s) {
@@ -181,7 +182,7 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
     const double x[3] = {x0[3 * i] + u[3 * i], x0[3 * i + 1] + u[3 * i + 1],
                          x0[3 * i + 2] + u[3 * i + 2]};
     double g = 1.0;
-    const bool ok = master_.project(x, t, g, &nm_[3 * size_t(s)], &vm_[3 * size_t(s)]);
+    const bool ok = master_.project(x, motion, g, &nm_[3 * size_t(s)], &vm_[3 * size_t(s)]);
     gap_[s] = ok ? g : 1.0;
     in_contact_[s] = ok && g < 0.0;
     // contact share: 1 - 3 r^2 + 2 r^3 with r = g / (pcam_gap len), clamped to [0, 1]

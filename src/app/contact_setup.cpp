@@ -54,6 +54,11 @@ ContactSetup build_contact(const Json& scene, const Json& c, const std::string& 
   }
   rs.omega = r.at("angular_velocity");
   rs.amp = amplitude_from(r.at("amplitude"), rpath + ".amplitude");
+  const Json& sa = r.at("slip_angle");
+  rs.slip_angle = sa.at("value").get<double>() * M_PI / 180.0;
+  rs.slip_amp = amplitude_from(sa.at("amplitude"), rpath + ".slip_angle.amplitude");
+  if (rs.slip_angle != 0.0 && rs.type != RigidSurface::Type::Plane)
+    throw InputError(rpath + ".slip_angle: turns a plane's velocity; type is cylinder");
 
   // slave faces: the named surfaces, `sides` expanded where the mesh lacks it; each face once
   std::vector<std::array<int, 4>> faces;

@@ -390,6 +390,15 @@ SchemaNode rigid_surface_schema() {
         real_node("cylinder: spin about its axis (right-handed) times the amplitude.", 0.0)
             .units("rad/s"));
   r.add("amplitude", amplitude_schema());
+  SchemaNode sa = map_node(
+      "(grip) plane: the velocity turned about the normal (right-handed) by the angle value * "
+      "amplitude(t), in degrees: a road under a cornering tire (Flat-Trac style, the hub in "
+      "place), whose slip angle is this angle; with a `table` amplitude the angle changes in "
+      "steps during one run. The turn leaves the gap unchanged (the velocity's normal "
+      "component is kept).");
+  sa.add("value", real_node("Angle multiplying the amplitude.", 0.0).units("deg"));
+  sa.add("amplitude", amplitude_schema());
+  r.add("slip_angle", sa);
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "app/simulation.hpp"
+#include "common/error.hpp"
 #include "tests/support/fields_reader.hpp"
 #include "tests/support/record.hpp"
 
@@ -178,3 +179,47 @@ TEST(FrictionalEnergyDensity, IntegratesToTheDissipation) {
 }
 
 }  // namespace
+
+// The road's velocity turned by a slip angle about its normal (rigid_surfaces.<name>.slip_angle):
+// the block slides along the turned direction, so the friction force turns with it:
+// Fy/Fx = tan(beta), |F| = mu0 N. nu = 0 keeps the slip free of bulging (the slip direction is
+// the road's); 0.5 % as for mu_eff above.
+TEST(SlipAngle, FrictionTurnsWithTheRoad) {
+  grip::Json s = sliding("pcam", 120.0, 0.5, 0.0, kLinear);
+  s["rigid_surfaces"]["road"]["slip_angle"] = grip::Json::parse(R"({"value": 30.0})");
+  const grip::RunResult r = run(s);
+  const double fx = steady_mean(r, "friction_force_x"), fy = steady_mean(r, "friction_force_y");
+  const double N = steady_mean(r, "normal_force");
+  std::printf("  30 deg: Fy/Fx %.6f (tan 30 %.6f), |F|/N %.6f, energy error %.3g\n", fy / fx,
+              std::tan(M_PI / 6), std::hypot(fx, fy) / N, r.max_energy_error);
+  EXPECT_NEAR(fy / fx, std::tan(M_PI / 6), 0.005 * std::tan(M_PI / 6));
+  EXPECT_NEAR(std::hypot(fx, fy) / N, 0.5, 0.005 * 0.5);
+  EXPECT_LT(r.max_energy_error, 0.01);  // the turned road's work is in the external work
+  grip::test::record("road turned by 30 deg, Coulomb, 1 mm block", "(Fy/Fx) / tan 30 - 1",
+                     fy / fx / std::tan(M_PI / 6) - 1, 0.005);
+}
+
+// A table amplitude turns it in one step during the run: 0 until 3 ms, 90 deg from 3.2 ms on.
+// After the step the friction is along +y (Fx/Fy < 1 %, |F| = mu0 N within 0.5 %); the
+// change of direction is work done by the road (the energy balance still closes).
+TEST(SlipAngle, TableStepsTheAngleDuringTheRun) {
+  grip::Json s = sliding("nodal", 120.0, 0.5, 0.0, kLinear);
+  s["rigid_surfaces"]["road"]["slip_angle"] = grip::Json::parse(
+      R"({"value": 1.0, "amplitude": {"type": "table", "times": [0.0, 0.003, 0.0032],
+          "values": [0.0, 0.0, 90.0]}})");
+  const grip::RunResult r = run(s);
+  const double fx = steady_mean(r, "friction_force_x"), fy = steady_mean(r, "friction_force_y");
+  const double N = steady_mean(r, "normal_force");
+  std::printf("  0 -> 90 deg: Fx/Fy %.3g, Fy/N %.6f, energy error %.3g\n", fx / fy, fy / N,
+              r.max_energy_error);
+  EXPECT_LT(std::abs(fx / fy), 0.01);
+  EXPECT_NEAR(fy / N, 0.5, 0.005 * 0.5);
+  EXPECT_LT(r.max_energy_error, 0.01);
+}
+
+TEST(SlipAngle, OnlyForPlanes) {
+  grip::Json s = sliding("nodal", 120.0, 0.5, 0.0, kLinear);
+  s["rigid_surfaces"]["road"] = grip::Json::parse(
+      R"({"type": "cylinder", "point": [0, 0, -0.5], "radius": 0.5, "slip_angle": {"value": 2.0}})");
+  EXPECT_THROW(run(s), grip::InputError);
+}
