@@ -922,8 +922,10 @@ RunResult Simulation::run() {
     const bool final = ls_.t >= t_end * (1 - 1e-12);
     const bool stop = stopping != 0 && !final;  // a signal in the last step lets it finish
     bool checkpointed = false;
-    if (ckpt_int > 0 && !final && ls_.step > start_step &&
-        (stop || ls_.t >= next_ckpt - 1e-9 * ckpt_int)) {
+    // checkpoints at the interval, on a signal and at the end (so that a finished run can be
+    // continued with a later time.end, or branched into other runs with --restart)
+    if (ckpt_int > 0 && ls_.step > start_step &&
+        (stop || final || ls_.t >= next_ckpt - 1e-9 * ckpt_int)) {
       write_checkpoint();  // the state at the top of this step: what the loop starts from
       checkpointed = true;
       while (next_ckpt <= ls_.t + 1e-9 * ckpt_int) next_ckpt += ckpt_int;

@@ -104,8 +104,8 @@ std::vector<std::string> ignored_keys(const Json& s) {
   });
   each("rigid_bodies", [&](const Json& b, const std::string& p) {
     if (b.contains("spin"))
-      check_choice(b.at("spin"), p + ".spin", "type", "prescribed", {"amplitude"},
-                   {{"prescribed", {"angular_velocity"}}, {"free", {"inertia", "torque"}}}, out);
+      check_choice(b.at("spin"), p + ".spin", "type", "prescribed", {"amplitude", "inertia"},
+                   {{"prescribed", {"angular_velocity"}}, {"free", {"torque"}}}, out);
   });
   each("membranes", [&](const Json& m, const std::string& p) {
     if (!m.is_object()) return;

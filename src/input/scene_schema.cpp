@@ -279,9 +279,15 @@ SchemaNode rigid_body_schema() {
                            {"prescribed", "free"}, "prescribed"));
   sp.add("angular_velocity",
          real_node("prescribed: spin rate times the amplitude.", 0.0).units("rad/s"));
-  sp.add("inertia", real_node("Rotational inertia about the axis added to the nodes' own.", 0.0)
-                        .non_negative()
-                        .units("kg m^2"));
+  sp.add(
+      "inertia",
+      real_node(
+          "Rotational inertia about the axis added to the nodes' own (a wheel): free, in the "
+          "equation of motion; prescribed, in the kinetic energy and the reaction moment (so that "
+          "a restart may switch a free spin to a prescribed one without changing the energy).",
+          0.0)
+          .non_negative()
+          .units("kg m^2"));
   sp.add("torque",
          real_node("free: applied torque about the axis times the amplitude.", 0.0).units("N m"));
   sp.add("amplitude", amplitude_schema());
@@ -616,8 +622,14 @@ SchemaNode build() {
         real_node("Time between history rows; 0 = end/1000.", 0.0).non_negative().units("s"));
   o.add("field_interval",
         real_node("Time between field frames; 0 = end/10.", 0.0).non_negative().units("s"));
-  o.add("checkpoint_interval",
-        real_node("Time between restart checkpoints; 0 = none.", 0.0).non_negative().units("s"));
+  o.add(
+      "checkpoint_interval",
+      real_node(
+          "Time between restart checkpoints, and one at the end of the run (to continue a finished "
+          "run with a later time.end, or branch other runs from it with --restart); 0 = none.",
+          0.0)
+          .non_negative()
+          .units("s"));
   o.add("exact_times",
         bool_node("History rows (history.csv, probes.csv) at exact multiples k * "
                   "history_interval, interpolated linearly in time between the two steps that "
