@@ -296,12 +296,49 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
   return tot;
 }
 
+void ContactPair::set_window(double start, double end) {
+  win_start_ = start, win_end_ = end;
+  win_.assign(kWin * size_t(num_slave()), 0.0);
+  for (int s = 0; s < num_slave(); ++s) win_[kWin * size_t(s) + 4] = -1.0;
+}
+
+void ContactPair::accumulate(double t, double dt) {
+  if (win_.empty() || t < win_start_ * (1 - 1e-12)) return;
+  const bool inside = t < win_end_ * (1 - 1e-12);
+  const double w = inside ? std::min(dt, win_end_ - t) : 0.0;
+  const std::vector<double>& p = prm_.pcam ? p_pcam_ : p_nodal_;
+  for (int s = 0; s < num_slave(); ++s) {
+    double* a = &win_[kWin * size_t(s)];
+    if (a[4] < 0) a[4] = energy_[s];  // the window's first step
+    if (!inside) continue;
+    a[5] = energy_[s] - a[4];
+    const double* vm = &vm_[3 * size_t(s)];
+    a[0] += w * p[s];
+    a[1] += w * slip_rate_[s];
+    a[2] += w;
+    a[3] += w * std::sqrt(vm[0] * vm[0] + vm[1] * vm[1] + vm[2] * vm[2]);
+  }
+}
+
+double ContactPair::window_energy_per_metre(int s) const {
+  if (win_.empty()) return 0.0;
+  const double d = win_[kWin * size_t(s) + 3], A = road_facing_area(s);
+  return d > 0 && A > 0 ? window_energy(s) / (A * d) : 0.0;
+}
+
 void ContactPair::export_state(double* out) const {
   std::fill(out, out + size_t(kStateComponents) * num_local_, 0.0);
   for (int s = 0; s < num_slave(); ++s) {
     double* o = out + size_t(kStateComponents) * node_[s];
     for (int k = 0; k < 3; ++k) o[k] = se_[3 * size_t(s) + k], o[3 + k] = ft_[3 * size_t(s) + k];
     o[6] = stick_[s], o[7] = energy_[s], o[8] = rf_energy_[s], o[9] = energy_per_area_[s];
+    if (!win_.empty()) {
+      const double* a = &win_[kWin * size_t(s)];
+      for (int k = 0; k < 4; ++k) o[10 + k] = a[k];
+      // the energy at the start, shifted by 1 so that 0 means "not started" (and no window)
+      o[14] = a[4] + 1.0;
+      o[15] = a[5];
+    }
   }
 }
 
@@ -310,6 +347,12 @@ void ContactPair::import_state(const double* in) {
     const double* o = in + size_t(kStateComponents) * node_[s];
     for (int k = 0; k < 3; ++k) se_[3 * size_t(s) + k] = o[k], ft_[3 * size_t(s) + k] = o[3 + k];
     stick_[s] = o[6], energy_[s] = o[7], rf_energy_[s] = o[8], energy_per_area_[s] = o[9];
+    if (!win_.empty()) {
+      double* a = &win_[kWin * size_t(s)];
+      for (int k = 0; k < 4; ++k) a[k] = o[10 + k];
+      a[4] = o[14] - 1.0;
+      a[5] = o[15];
+    }
   }
 }
 

@@ -107,10 +107,28 @@ class ContactPair {
   /// contact share c_s in [0, 1] of the last step (PCAM): 1 in contact, 0 beyond pcam_gap
   const std::vector<double>& contact_share() const { return share_; }
   bool owned(int s) const { return node_[s] < num_owned_; }
+  /// The averaging window [start, end] (output.average_window): from the first step at or
+  /// after start, accumulate() adds each step's contact pressure (the area that feeds mu) and
+  /// slip rate times its share of the window, the road's travel under the node, and the
+  /// node's frictional energy since the window began. Without a window nothing is kept.
+  void set_window(double start, double end);
+  bool has_window() const { return !win_.empty(); }
+  /// one step at t(n) of length dt (called after apply() at t(n))
+  void accumulate(double t, double dt);
+  /// window means at slave node s (0 before the window or without one): time mean of the
+  /// contact pressure (Pa) and slip rate (m/s) over the part of the window run so far, and the
+  /// frictional energy per unit road-facing area per metre of the road's travel (J/m^2/m)
+  double window_pressure(int s) const { return window_mean(s, 0); }
+  double window_slip_rate(int s) const { return window_mean(s, 1); }
+  double window_energy_per_metre(int s) const;
+  /// the frictional energy of the node in the window so far, J (sums to the dissipation)
+  double window_energy(int s) const { return win_.empty() ? 0.0 : win_[kWin * size_t(s) + 5]; }
   /// Checkpoint by node: the state that carries from one step to the next, kStateComponents
   /// values per local node (zero off the slave nodes): elastic slip (3), last tangential force
-  /// (3), elastic-stick energy, dissipated energy, its road-facing and per-area sums.
-  static constexpr int kStateComponents = 10;
+  /// (3), elastic-stick energy, dissipated energy, its road-facing and per-area sums, and the
+  /// averaging window's sums (pressure, slip rate, time, travel, energy at its start and
+  /// since).
+  static constexpr int kStateComponents = 16;
   void export_state(double* node_values) const;
   void import_state(const double* node_values);
   /// wall time spent in the nodal areas (nodal and, when used, PCAM) of the steps, s
@@ -135,6 +153,16 @@ class ContactPair {
   std::vector<double> share_;            ///< PCAM contact share of each node
   std::vector<double> rf_energy_;        ///< sum of dissipation x road-facing area, J m^2
   std::vector<double> energy_per_area_;  ///< sum of dissipation / contact area, J/m^2
+  /// averaging window: [s][6] = sum p dt, sum slip_rate dt, sum dt, sum |v_m| dt, the
+  /// dissipated energy at the window's first step (-1 before it), the energy since then
+  static constexpr int kWin = 6;
+  double win_start_ = 0, win_end_ = 0;
+  std::vector<double> win_;
+  double window_mean(int s, int k) const {
+    if (win_.empty()) return 0.0;
+    const double T = win_[kWin * size_t(s) + 2];
+    return T > 0 ? win_[kWin * size_t(s) + k] / T : 0.0;
+  }
   std::vector<int> status_;
   std::vector<char> in_contact_;
   std::vector<double> scratch_;  ///< [num_local] for the assembly of areas

@@ -42,10 +42,19 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
   bool want_stress = false;
   for (const char* s : kStress) want_stress |= sel.has(s);
   const bool want_sed = sel.has("strain_energy_density");
-  static const char* const kContact[10] = {
-      "contact_status",     "contact_pressure",     "contact_area", "contact_pressure_nodal",
-      "contact_area_nodal", "friction_coefficient", "slip_rate",    "frictional_energy_density",
-      "frictional_energy",  "road_facing_area"};
+  static const char* const kContact[13] = {"contact_status",
+                                           "contact_pressure",
+                                           "contact_area",
+                                           "contact_pressure_nodal",
+                                           "contact_area_nodal",
+                                           "friction_coefficient",
+                                           "slip_rate",
+                                           "frictional_energy_density",
+                                           "frictional_energy",
+                                           "road_facing_area",
+                                           "mean_contact_pressure",
+                                           "mean_slip_rate",
+                                           "frictional_energy_per_metre"};
   bool want_contact = false;
   for (const char* s : kContact) want_contact |= sel.has(s);
   std::vector<double> stress, sed;
@@ -80,9 +89,9 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
     P = ex.gather_elements(part.data(), 1, bp);
   }
   // contact fields on local nodes: status, p, A, p_nodal, A_nodal, mu, slip rate, energy
-  // density, energy, road-facing area (gathered only when the scene has contact; otherwise
-  // every frame gets one zero field)
-  constexpr int kC = 10;
+  // density, energy, road-facing area, the averaging window's means (gathered only when the
+  // scene has contact; otherwise every frame gets one zero field)
+  constexpr int kC = 13;
   const double* CF = nullptr;
   std::vector<double> cf;
   if (contact && want_contact) {
@@ -108,8 +117,12 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
           c[6] = cp->slip_rate()[s];
           c[7] = cp->energy_density(s);
           c[9] = cp->road_facing_area(s);
+          c[10] = cp->window_pressure(s);
+          c[11] = cp->window_slip_rate(s);
         }
         c[8] = energy;
+        // a node in several pairs: its window energy per metre over all of them
+        c[12] += cp->window_energy_per_metre(s);
       }
     }
     CF = ex.gather_nodes(cf.data(), kC, bc);
@@ -136,7 +149,8 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
         {"contact_area_nodal", 1, C(4)}, {"friction_coefficient", 1, C(5)},
         {"slip_rate", 1, C(6)},          {"surface_temperature", 1, temp.data()},
         {"frictional_energy", 1, C(8)},  {"frictional_energy_density", 1, C(7)},
-        {"road_facing_area", 1, C(9)}};
+        {"road_facing_area", 1, C(9)},   {"mean_contact_pressure", 1, C(10)},
+        {"mean_slip_rate", 1, C(11)},    {"frictional_energy_per_metre", 1, C(12)}};
     std::vector<FieldsWriter::Field> nf, ef;
     for (const auto& f : nodal)
       if (sel.has(f.name.c_str())) nf.push_back(f);

@@ -267,6 +267,18 @@ void Simulation::assemble() {
     pairs_.push_back({name, std::move(cs.pair), {}});
   }
   if (!pairs_.empty()) contact_ = pairs_.front().pair.get();
+  const Json& win = scene_.at("output").at("average_window");
+  const double w0 = win.at("start"), w1 = win.at("end");
+  if (w1 > 0 || w0 > 0) {
+    if (!(w1 > w0))
+      throw InputError(fmt::format(
+          "scene.output.average_window: end ({:.6g} s) must be after start ({:.6g} s)", w1, w0));
+    if (!contact_)
+      throw InputError(
+          "scene.output.average_window: averages the contact fields and needs a contact block "
+          "(scene.contact)");
+    for (auto& p : pairs_) p.pair->set_window(w0, w1);
+  }
   if (scene_.at("thermal").at("enabled").get<bool>()) {
     if (!contact_)
       throw InputError(
@@ -910,6 +922,7 @@ RunResult Simulation::run() {
   const long long max_steps = tm.at("max_steps");
   const double h_int = h_int_, f_int = f_int_;
   const double ckpt_int = scene_.at("output").at("checkpoint_interval");
+  const bool ckpt_end = scene_.at("output").at("checkpoint_at_end");
   const int start_step = ls_.step;
   double next_ckpt = ckpt_int > 0 ? ls_.t + ckpt_int : 1e300;
   // SIGTERM / SIGINT: each rank's handler records the signal; the step's maximum over ranks
@@ -922,10 +935,10 @@ RunResult Simulation::run() {
     const bool final = ls_.t >= t_end * (1 - 1e-12);
     const bool stop = stopping != 0 && !final;  // a signal in the last step lets it finish
     bool checkpointed = false;
-    // checkpoints at the interval, on a signal and at the end (so that a finished run can be
-    // continued with a later time.end, or branched into other runs with --restart)
+    // checkpoints at the interval, on a signal and (output.checkpoint_at_end) at the end, so
+    // that a finished run can be continued with a later time.end or branched with --restart
     if (ckpt_int > 0 && ls_.step > start_step &&
-        (stop || final || ls_.t >= next_ckpt - 1e-9 * ckpt_int)) {
+        (stop || (final && ckpt_end) || (!final && ls_.t >= next_ckpt - 1e-9 * ckpt_int))) {
       write_checkpoint();  // the state at the top of this step: what the loop starts from
       checkpointed = true;
       while (next_ckpt <= ls_.t + 1e-9 * ckpt_int) next_ckpt += ckpt_int;
@@ -969,6 +982,9 @@ RunResult Simulation::run() {
     st.dt_prev = ls_.dt_prev;
     st.dt_next = final ? ls_.dt_prev : dt;
     st.dt_avg = 0.5 * (st.dt_prev + st.dt_next);
+    // the contact state of t(n) into the averaging window, for the step to t(n+1)
+    if (contact_ && contact_->has_window() && !final)
+      for (auto& p : pairs_) p.pair->accumulate(ls_.t, st.dt_next);
     // velocities v(n+1/2)
     t_update_.start();
     PowerPair external, viscous;

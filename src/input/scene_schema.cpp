@@ -622,14 +622,25 @@ SchemaNode build() {
         real_node("Time between history rows; 0 = end/1000.", 0.0).non_negative().units("s"));
   o.add("field_interval",
         real_node("Time between field frames; 0 = end/10.", 0.0).non_negative().units("s"));
-  o.add(
-      "checkpoint_interval",
-      real_node(
-          "Time between restart checkpoints, and one at the end of the run (to continue a finished "
-          "run with a later time.end, or branch other runs from it with --restart); 0 = none.",
-          0.0)
-          .non_negative()
-          .units("s"));
+  o.add("checkpoint_interval",
+        real_node("Time between restart checkpoints; 0 = none.", 0.0).non_negative().units("s"));
+  o.add("checkpoint_at_end",
+        bool_node("(grip) With checkpoint_interval > 0, also a checkpoint at the end of the run "
+                  "(the last one then), so that a finished run can be continued with a later "
+                  "time.end or branched into other runs with --restart; false: the last "
+                  "checkpoint is the last interval's.",
+                  true));
+  SchemaNode aw = map_node(
+      "(grip) A time window over which the contact fields are averaged: mean_contact_pressure "
+      "and mean_slip_rate (time means over the window, zero out of contact included; the "
+      "pressure of the area that feeds mu) and frictional_energy_per_metre (the frictional "
+      "energy dissipated in the window per unit road-facing area, per metre of the road's "
+      "travel under the node: the input of wear prediction). Over one revolution of a rolling "
+      "tire they are its footprint maps in the tire's own frame. In every frame from the "
+      "window's start on (the part run so far), zero before; end = start = 0: no window.");
+  aw.add("start", real_node("Start of the window.", 0.0).non_negative().units("s"));
+  aw.add("end", real_node("End of the window (after start).", 0.0).non_negative().units("s"));
+  o.add("average_window", aw);
   o.add("exact_times",
         bool_node("History rows (history.csv, probes.csv) at exact multiples k * "
                   "history_interval, interpolated linearly in time between the two steps that "

@@ -143,6 +143,16 @@ std::vector<OutputEntry> build() {
   add(kN, "road_facing_area", "m^2",
       "The node's share of the slave faces' areas projected onto the master's plane (faces "
       "facing the road).");
+  add(kN, "mean_contact_pressure", "Pa",
+      "Time mean over output.average_window (the part run so far) of the contact pressure of "
+      "the area that feeds mu, zero out of contact included; 0 without a window.");
+  add(kN, "mean_slip_rate", "m/s",
+      "Time mean over output.average_window of the slip rate; 0 without a window.");
+  add(kN, "frictional_energy_per_metre", "J/m^2/m",
+      "Frictional energy dissipated at the node in output.average_window per unit of its "
+      "road-facing area, per metre of the road's travel under it (the wear input; times "
+      "road_facing_area and the travel, the nodes sum to the window's frictional "
+      "dissipation); 0 without a window.");
   // ---- per element
   add(kE, "stress", "Pa",
       "Cauchy stress, 9 components (row-major xx xy xz yx ...), the volume-weighted mean over "

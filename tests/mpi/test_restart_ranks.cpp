@@ -36,6 +36,7 @@ grip::Json scene() {
       grip::read_scene_file(std::string(GRIP_SOURCE_DIR) + "/inputs/paper/block_sliding.yaml");
   s["time"]["end"] = 0.006;
   s["output"]["checkpoint_interval"] = 0.002;
+  s["output"]["checkpoint_at_end"] = false;  // restart from the interval checkpoint
   s["output"]["history_interval"] = 1e-4;
   return grip::resolve_scene(s);
 }
@@ -108,6 +109,7 @@ grip::Json drum_scene() {
   grip::Json s = grip::test::drum_scene();
   s["time"]["end"] = 0.008;
   s["output"]["checkpoint_interval"] = 0.005;
+  s["output"]["checkpoint_at_end"] = false;  // restart from the interval checkpoint
   return grip::resolve_scene(s);
 }
 

@@ -87,3 +87,83 @@ TEST_P(SlidingRanks, MuEffAndNodalForcesEqualOneRank) {
 INSTANTIATE_TEST_SUITE_P(Formulations, SlidingRanks, ::testing::Values("assumed_strain", "full"));
 
 }  // namespace
+
+namespace {
+
+// output.average_window on 2 ranks: the window fields of the sliding block (reduced, the
+// window [4, 8] ms while the road drags it) equal the 1-rank ones to 1e-9 of their scale; and a
+// 2-rank run cut inside the window (at the step of the uninterrupted run nearest 6.5 ms, its
+// checkpoint at its end) and continued to 8 ms ends with the fields of the uninterrupted run to
+// 1e-9: the window's sums and its start are in the checkpoint.
+std::vector<double> window_fields(const std::string& dir) {
+  const grip_test::Frames f = grip_test::read_frames(
+      dir + "/fields.h5",
+      {"mean_contact_pressure", "mean_slip_rate", "frictional_energy_per_metre"});
+  std::vector<double> out;
+  for (int k = 0; k < 3; ++k)
+    out.insert(out.end(), f.fields[k].back().begin(), f.fields[k].back().end());
+  return out;
+}
+
+double worst_relative(const std::vector<double>& a, const std::vector<double>& b, size_t from,
+                      size_t n) {
+  double scale = 0, worst = 0;
+  for (size_t i = from; i < from + n; ++i) scale = std::max(scale, std::abs(a[i]));
+  for (size_t i = from; i < from + n; ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  return scale > 0 ? worst / scale : 1.0;
+}
+
+TEST(WindowRanks, WindowFieldsEqualOneRankAndSurviveARestart) {
+  const int rank = Tpetra::getDefaultComm()->getRank();
+  grip::Json s = sliding_scene("reduced");
+  s["output"]["average_window"] = {{"start", 0.004}, {"end", 0.008}};
+  s["output"]["fields"] = {"mean_contact_pressure", "mean_slip_rate",
+                           "frictional_energy_per_metre"};
+  s["output"]["checkpoint_interval"] = 1.0;  // only at the end
+  const grip::Json scene = grip::resolve_scene(s);
+  const std::string base = std::string(GRIP_BINARY_DIR) + "/test_tmp/window_ranks";
+  grip::RunOptions serial;
+  serial.serial = true;
+  serial.output_dir = base + "_serial_" + std::to_string(rank);
+  grip::run_scene(scene, serial);
+  grip::RunOptions dist;
+  dist.output_dir = base + "_2ranks";
+  const grip::RunResult two = grip::run_scene(scene, dist);
+  // the restart: the checkpoint of a run cut at a step time of the uninterrupted run (its end),
+  // continued to 8 ms
+  double t_cut = 0;
+  for (const auto& row : two.history)
+    if (std::abs(row[two.column("time")] - 0.0065) < std::abs(t_cut - 0.0065))
+      t_cut = row[two.column("time")];
+  grip::Json cut = s;
+  cut["time"]["end"] = t_cut;
+  grip::RunOptions first;
+  first.output_dir = base + "_cut";
+  grip::run_scene(grip::resolve_scene(cut), first);
+  grip::RunOptions cont;
+  cont.output_dir = base + "_continued";
+  cont.restart_dir = first.output_dir;
+  grip::run_scene(scene, cont);
+  if (rank != 0) return;  // the 2-rank fields.h5 is written by rank 0
+  const auto f1 = window_fields(serial.output_dir), f2 = window_fields(dist.output_dir),
+             f3 = window_fields(cont.output_dir);
+  ASSERT_EQ(f1.size(), f2.size());
+  ASSERT_EQ(f1.size(), f3.size());
+  const size_t n = f1.size() / 3;
+  const char* names[3] = {"mean_contact_pressure", "mean_slip_rate", "frictional_energy_per_metre"};
+  for (int k = 0; k < 3; ++k) {
+    const double d12 = worst_relative(f1, f2, k * n, n), d23 = worst_relative(f2, f3, k * n, n);
+    std::printf("  %s: 1 vs 2 ranks %.3g, restarted vs not %.3g (of the largest)\n", names[k], d12,
+                d23);
+    EXPECT_LE(d12, 1e-9) << names[k];
+    EXPECT_LE(d23, 1e-9) << names[k];
+    grip::test::record("average window, sliding block",
+                       std::string(names[k]) + ": 1 vs 2 ranks / largest", d12, 1e-9);
+  }
+  // not vacuous: the block slides under pressure in the window
+  double pmax = 0;
+  for (size_t i = 0; i < n; ++i) pmax = std::max(pmax, f1[i]);
+  EXPECT_GT(pmax, 1e5);
+}
+
+}  // namespace

@@ -27,6 +27,7 @@ grip::Json scene(const std::string& file = "/inputs/paper/block_sliding.yaml") {
   grip::Json s = grip::read_scene_file(std::string(GRIP_SOURCE_DIR) + file);
   s["time"]["end"] = 0.006;
   s["output"]["checkpoint_interval"] = 0.002;
+  s["output"]["checkpoint_at_end"] = false;  // restart from the interval checkpoint
   s["output"]["history_interval"] = 1e-4;
   return grip::resolve_scene(s);
 }
@@ -253,4 +254,27 @@ TEST(Restart, RefusesWhatDoesNotMatch) {
   std::ofstream(dir / "old" / "checkpoint" / "rank_0_of_1.bin") << "x";
   EXPECT_NE(error(scene(), dir / "old").find("the checkpoint is of an older format"),
             std::string::npos);
+}
+
+// output.checkpoint_at_end (the default): a finished run leaves a checkpoint of its end, so that
+// it can be continued with a later time.end: the continued run starts at the first run's end
+// (to 1e-12 s) and reaches the new one.
+TEST(Restart, FinishedRunContinuesFromItsEnd) {
+  fs::remove_all(kDir / "short");
+  fs::remove_all(kDir / "longer");
+  grip::Json s = scene();
+  s["output"]["checkpoint_at_end"] = true;
+  s["time"]["end"] = 0.005;  // not a multiple of the 2 ms interval
+  grip::RunOptions a;
+  a.output_dir = (kDir / "short").string();
+  grip::run_scene(s, a);
+  s["time"]["end"] = 0.006;
+  grip::RunOptions b;
+  b.output_dir = (kDir / "longer").string();
+  b.restart_dir = a.output_dir;
+  const grip::RunResult r = grip::run_scene(s, b);
+  const auto sj = summary(kDir / "longer");
+  ASSERT_TRUE(sj.contains("restarted_from")) << sj.dump();
+  EXPECT_NEAR(sj["restarted_from"]["time"].get<double>(), 0.005, 1e-12);
+  EXPECT_NEAR(r.history.back()[r.column("time")], 0.006, 1e-12);
 }

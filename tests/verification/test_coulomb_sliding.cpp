@@ -223,3 +223,56 @@ TEST(SlipAngle, OnlyForPlanes) {
       R"({"type": "cylinder", "point": [0, 0, -0.5], "radius": 0.5, "slip_angle": {"value": 2.0}})");
   EXPECT_THROW(run(s), grip::InputError);
 }
+
+// output.average_window on the held block under uniform pressure (nu = 0, 1 mm, fully sliding
+// at 0.5 m/s from 1.5 ms): over the window [3, 5] ms every inner bottom node has the time-mean
+// pressure p = F/A = 0.3 MPa, the slip rate of the road 0.5 m/s, and the frictional energy per
+// unit area per metre slid mu p = 0.15 MJ/m^2/m (1 %: the pressure's 0.05 % and the elastic
+// stick's share of the tangential work); the nodes' window energies sum to the dissipation of
+// the window in the history (exact_times rows at 3 and 5 ms; 1 %: the window runs from the
+// first step at or after its start to the last before its end, 2e-3 s against steps of ~1e-7 s).
+TEST(AverageWindow, MeansOfASlidingBlock) {
+  const std::string dir = std::string(GRIP_BINARY_DIR) + "/test_tmp/average_window";
+  std::filesystem::remove_all(dir);
+  grip::Json s = sliding("pcam", 120.0, 0.5, 0.0, kLinear);
+  s["output"]["average_window"] = grip::Json::parse(R"({"start": 0.003, "end": 0.005})");
+  s["output"]["exact_times"] = true;
+  s["output"]["history_interval"] = 1e-3;
+  const grip::RunResult r = run(s, dir);
+  const auto p = grip_test::read_last_frame(dir + "/fields.h5", "mean_contact_pressure");
+  const auto v = grip_test::read_last_frame(dir + "/fields.h5", "mean_slip_rate");
+  const auto e = grip_test::read_last_frame(dir + "/fields.h5", "frictional_energy_per_metre");
+  const auto a = grip_test::read_last_frame(dir + "/fields.h5", "road_facing_area");
+  const double travel = 0.5 * 0.002;
+  double sum = 0, pmax = 0, pmin = 1e300;
+  int inner = 0;
+  for (size_t n = 0; n < p.field.size(); ++n) {
+    sum += e.field[n] * a.field[n] * travel;
+    const double* x = &p.x[3 * n];
+    if (x[2] != 0.0 || std::abs(x[0]) > 0.009 || std::abs(x[1]) > 0.009) continue;
+    ++inner;
+    pmax = std::max(pmax, p.field[n]), pmin = std::min(pmin, p.field[n]);
+    EXPECT_NEAR(p.field[n], 0.3e6, 0.01 * 0.3e6) << n;
+    EXPECT_NEAR(v.field[n], 0.5, 0.01 * 0.5) << n;
+    EXPECT_NEAR(e.field[n], 0.15e6, 0.01 * 0.15e6) << n;
+  }
+  EXPECT_EQ(inner, 9);
+  double d3 = NAN, d5 = NAN;
+  const int ct = r.column("time"), cd = r.column("frictional_dissipation");
+  for (const auto& row : r.history) {
+    if (std::abs(row[ct] - 0.003) < 1e-12) d3 = row[cd];
+    if (std::abs(row[ct] - 0.005) < 1e-12) d5 = row[cd];
+  }
+  std::printf("  inner nodes: mean pressure %.6g-%.6g Pa, window energy %.6g J, history %.6g J\n",
+              pmin, pmax, sum, d5 - d3);
+  ASSERT_TRUE(std::isfinite(d3) && std::isfinite(d5));
+  EXPECT_NEAR(sum, d5 - d3, 0.01 * (d5 - d3));
+  grip::test::record("average window, sliding block", "window energy / history - 1",
+                     sum / (d5 - d3) - 1, 0.01);
+}
+
+TEST(AverageWindow, BadWindowIsAnInputError) {
+  grip::Json s = sliding("pcam", 120.0, 0.5, 0.0, kLinear);
+  s["output"]["average_window"] = grip::Json::parse(R"({"start": 0.004, "end": 0.003})");
+  EXPECT_THROW(run(s), grip::InputError);
+}
