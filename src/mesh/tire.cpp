@@ -369,6 +369,16 @@ Mesh make_tire(const TireParams& p) {
     for (auto& f : sf.faces)
       for (int& v : f) v = renum[v];
   add_surface_node_sets(m);
+  // the nodes of the carcass's elements (with the tread's base nodes on `belt`): a rigid body
+  // on them makes a rigid carcass, the tread alone deformable (the brush model's tire)
+  {
+    std::vector<char> in(m.x0.size() / 3, 0);
+    for (int e : m.element_sets.at("carcass"))
+      for (int v : m.hex[e]) in[v] = 1;
+    auto& set = m.node_sets["carcass"];
+    for (size_t v = 0; v < in.size(); ++v)
+      if (in[v]) set.push_back(static_cast<int>(v));
+  }
   check_mesh(m, "scene.mesh (tire)");
   return m;
 }

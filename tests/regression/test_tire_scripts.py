@@ -8,7 +8,8 @@ sectors, 4 cells across, shortened ramps: a few seconds each):
     --json writes the same figures; a directory without fields.h5: exit 2, one line on stderr;
   - tire_rolling_report: exit 0, R_e = V / Omega between 0.29 and 0.33 m (the loaded radius
     is about 0.30 m, the free radius 0.317 m), a finite rolling resistance coefficient; a run
-    without a rigid body: exit 2, one line.
+    without a rigid body: exit 2, one line;
+  - tire_study and tire_maps (below).
 Usage: test_tire_scripts.py GRIP_EXECUTABLE WORK_DIR
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
 import json, os, re, shutil, subprocess, sys
@@ -78,6 +79,46 @@ try:
     check(rrc == rrc and rrc < 1.0, f"rolling resistance coefficient {rrc} finite")
 except (KeyError, ValueError) as e:
     check(False, f"tire_rolling_report output parsed: {e}")
+# scripts/tire_study on the coarse smooth tire, short holds (20 ms free rolling, 6 ms holds at
+# 0 and 2 deg, 0 and 5 % slip) and the maps over one revolution: exit 0; the ISO 8855 signs
+# (a positive slip angle pulls the tire to -y: Fy < 0 at 2 deg; braking lowers Fx: at 5 % it
+# is more than 100 N below its value at 0 %, measured 240 N: the coarse tire is not yet steady
+# after 20 ms, so its Fx at 0 % is not 0; the spin 5 % below Omega0); report.md and the PNGs written; the energy maps' integral equals the
+# history's dissipation in the window within 1 % (measured 2e-5); a bad pattern: exit 2.
+st = os.path.join(work, "study")
+study = os.path.join(repo, "scripts", "tire_study")
+coarse_study = [a for k in coarse[1::2] for a in ("--set", k)] + [
+    "--set", "scene.loads.inflation.amplitude.end=0.002",
+    "--set", "scene.rigid_bodies.rim.amplitude.start=0.002",
+    "--set", "scene.rigid_bodies.rim.amplitude.end=0.012"]
+r = sh([study, "--patterns", "smooth", "--areas", "pcam", "--angles", "0,2", "--slips", "0,5",
+        "--warmup", "0.02", "--hold", "0.006", "--window", "0.003", "--ramp", "0.001",
+        "--settle", "0.003", "--maps", "--grip", grip, "--out", st, *coarse_study])
+check(r.returncode == 0, f"tire_study: exit {r.returncode} {r.stderr[-300:]}")
+try:
+    res = json.load(open(os.path.join(st, "results.json")))["smooth/pcam"]
+    c, b = res["cornering"], res["braking"]
+    check([h["angle"] for h in c] == [0, 2] and [h["slip"] for h in b] == [0, 5],
+          "a hold per angle and per slip ratio")
+    check(c[1]["Fy"] < -100, f"Fy at 2 deg {c[1]['Fy']:.0f} N < 0 (ISO 8855)")
+    check(b[1]["Fx"] < b[0]["Fx"] - 100,
+          f"Fx at 5 % slip {b[1]['Fx']:.0f} N below Fx at 0 % {b[0]['Fx']:.0f} N (braking)")
+    check(abs(b[1]["spin"] / res["omega0"] - 0.95) < 0.002,
+          f"spin at 5 % slip {b[1]['spin']:.4f} = 0.95 Omega0 ({res['omega0']:.4f})")
+    for kind in ("cornering", "braking"):
+        m = res["maps"][kind]
+        check(abs(m["energy_map_integral_J"] / m["history_dissipation_J"] - 1) < 0.01,
+              f"{kind} map integral {m['energy_map_integral_J']:.5g} J = history "
+              f"{m['history_dissipation_J']:.5g} J")
+        check(os.path.getsize(os.path.join(st, f"tire_map_smooth_{kind}.png")) > 1000,
+              f"tire_map_smooth_{kind}.png written")
+    for f in ("report.md", "tire_study_fy.png", "tire_study_mz.png", "tire_study_fx.png"):
+        check(os.path.getsize(os.path.join(st, f)) > 500, f"{f} written")
+except (KeyError, IndexError, ValueError, FileNotFoundError) as e:
+    check(False, f"tire_study results parsed: {e}")
+r = sh([study, "--patterns", "slick", "--out", st])
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
+      f"tire_study --patterns slick: exit {r.returncode}, {r.stderr.strip()}")
 plain = os.path.join(work, "plain")
 r = sh([grip, "run", os.path.join(repo, "inputs/examples/block_compress.yaml"),
         "--set", "scene.time.end=2e-4", "-o", plain])

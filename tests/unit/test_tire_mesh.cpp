@@ -161,6 +161,22 @@ TEST(TireMesh, SectionSizes) {
     EXPECT_GE(y, 0.5 * p.rim_width - p.carcass_thickness - 1e-12);
     EXPECT_LE(y, 0.5 * p.rim_width + 1e-12);
   }
+  // the node set carcass: exactly the nodes of the carcass's elements, each once, sorted; the
+  // bead and belt node sets inside it, and a tread node that is not on belt outside it
+  {
+    std::set<int> want;
+    for (int e : m.element_sets.at("carcass"))
+      for (int n : m.hex[e]) want.insert(n);
+    const auto& cs = m.node_sets.at("carcass");
+    EXPECT_EQ(std::vector<int>(want.begin(), want.end()), cs);
+    for (const char* sub : {"bead", "belt", "ply", "inner"})
+      for (int n : m.node_sets.at(sub)) EXPECT_TRUE(want.count(n)) << sub << " " << n;
+    const std::set<int> belt(m.node_sets.at("belt").begin(), m.node_sets.at("belt").end());
+    int tread_only = 0;
+    for (int e : m.element_sets.at("tread"))
+      for (int n : m.hex[e]) tread_only += !belt.count(n) && !want.count(n);
+    EXPECT_GT(tread_only, 0);
+  }
   // tread width: the tread's nodes span it
   double yt = 0;
   for (int e : m.element_sets.at("tread"))
