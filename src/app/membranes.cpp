@@ -1,5 +1,6 @@
 #include "app/membranes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -78,6 +79,23 @@ double Membranes::stable_step(const double* rows, const double* mass, int num_ow
     for (int d = 0; d < 3; ++d)
       if (mass[i] > 0) w2 = std::max(w2, rows[3 * i + d] / mass[i]);
   return w2 > 0 ? 2.0 / std::sqrt(w2) : 1e300;
+}
+
+double Membranes::scale_mass(const double* rows, double* mass, int num_owned, double dt,
+                             int& nodes) const {
+  double added = 0;
+  nodes = 0;
+  for (int i = 0; i < num_owned; ++i) {
+    const double r =
+        std::max({rows[3 * i], rows[3 * i + 1], rows[3 * i + 2]});  // the stiffest component
+    const double needed = 0.25 * r * dt * dt;
+    if (needed > mass[i]) {
+      added += needed - mass[i];
+      mass[i] = needed;
+      ++nodes;
+    }
+  }
+  return added;
 }
 
 double Membranes::add_forces(const double* x0, const double* u, double* f, bool energies) {

@@ -29,6 +29,10 @@ class Membranes {
   /// add_stiffness_row_sums summed onto the owners, mass the assembled nodal mass
   double stable_step(const double* rows, const double* mass, int num_owned) const;
   void add_stiffness_row_sums(double* rows) const;
+  /// Fixed mass scaling of the cords: every owned node whose Gershgorin step 2 sqrt(m_i / r_i)
+  /// (r_i the largest of its three row sums) is below dt gets m_i = r_i dt^2 / 4, so that its
+  /// step is dt. Returns the mass added on this rank; `nodes` counts the nodes raised.
+  double scale_mass(const double* rows, double* mass, int num_owned, double dt, int& nodes) const;
   /// f -= f_int; with energies, energy() holds each entry's stored energy (this rank's share)
   double add_forces(const double* x0, const double* u, double* f, bool energies);
   const std::vector<double>& energy() const { return energy_; }

@@ -283,8 +283,12 @@ void Simulation::assemble() {
   }
 }
 
-// Lumped (row-sum) mass, with fixed mass scaling: the density of elements whose step is below
-// time.mass_scaling_dt is raised to reach it (the added mass is reported).
+// Lumped (row-sum) mass, with fixed mass scaling (time.mass_scaling_dt = target > 0): the
+// density of elements whose step is below target / dt_safety is raised to reach it, then the
+// nodes of the membranes whose cords' Gershgorin step (with the assembled mass, the elements'
+// added share included) is below it get the mass that brings it there. The added mass is in
+// the nodal mass (kinetic energy, damping, contact and constraints see it), in summary.json and
+// in grip.log.
 void Simulation::assemble_mass() {
   const double target = scene_.at("time").at("mass_scaling_dt");
   const double safety = scene_.at("time").at("dt_safety");
@@ -300,6 +304,7 @@ void Simulation::assemble_mass() {
     ex_->sum(&added, 1);
     added_mass_ = added;
   }
+  double added_membranes = 0, scaled_nodes = 0;
   // the energies' round-off: W ~ M eps^2 / 2 per volume at a strain of ~5e-7
   energy_floor_ = 0;
   for (int e = 0; e < block_->num_elements(); ++e)
@@ -315,8 +320,31 @@ void Simulation::assemble_mass() {
     std::vector<double> rows(3 * size_t(nf_.num_local), 0.0);
     membranes_->add_stiffness_row_sums(rows.data());
     ex_->sum_to_owned(rows.data(), 3);
+    if (target > 0) {
+      int nodes = 0;
+      double a[2] = {membranes_->scale_mass(rows.data(), nf_.mass.data(), nf_.num_owned,
+                                            target / safety, nodes),
+                     double(nodes)};
+      ex_->sum(a, 2);
+      ex_->owned_to_ghosts(nf_.mass.data(), 1);
+      added_membranes = a[0], scaled_nodes = a[1];
+    }
     dt_membrane_ = membranes_->stable_step(rows.data(), nf_.mass.data(), nf_.num_owned);
     ex_->min(&dt_membrane_, 1);
+  }
+  if (target > 0) {
+    const double added_elements = added_mass_;
+    added_mass_ += added_membranes;
+    double total = 0;
+    for (int i = 0; i < nf_.num_owned; ++i) total += nf_.mass[i];
+    ex_->sum(&total, 1);
+    const double base = total - added_mass_;
+    log_.line(fmt::format(
+        "mass scaling to a step of {:.4g} s (time.mass_scaling_dt): {:.6g} kg added ({:.3g} % of "
+        "the {:.6g} kg of the mesh): {:.6g} kg to the elements, {:.6g} kg at {:.0f} membrane "
+        "nodes",
+        target, added_mass_, base > 0 ? 100 * added_mass_ / base : 0.0, base, added_elements,
+        added_membranes, scaled_nodes));
   }
   const int n = nf_.num_local;
   nf_.inv_mass.resize(n);

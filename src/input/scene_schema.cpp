@@ -561,7 +561,13 @@ SchemaNode build() {
                   .units("s"));
   t.add("mass_scaling_dt",
         real_node("(grip) Target step for fixed mass scaling at the start; 0 = none. Elements "
-                  "whose stable step is below it get their density scaled up.",
+                  "whose stable step is below target / dt_safety get their density scaled up "
+                  "to reach it; then each node of scene.membranes whose cords' Gershgorin step "
+                  "2 sqrt(m / r) (m its assembled mass, r its largest stiffness row sum) is "
+                  "below target / dt_safety gets the mass m = r (target / dt_safety)^2 / 4. The "
+                  "added mass is real inertia (kinetic energy, energy balance) and is reported "
+                  "(summary.json added_mass_kg, grip.log). The contact penalty springs are not "
+                  "scaled: with contact the step can stay below the target.",
                   0.0)
             .non_negative()
             .units("s"));
