@@ -341,10 +341,11 @@ void Simulation::assemble_mass() {
     const double base = total - added_mass_;
     log_.line(fmt::format(
         "mass scaling to a step of {:.4g} s (time.mass_scaling_dt): {:.6g} kg added ({:.3g} % of "
-        "the {:.6g} kg of the mesh): {:.6g} kg to the elements, {:.6g} kg at {:.0f} membrane "
-        "nodes",
+        "the {:.6g} kg of the mesh): {:.6g} kg to the elements{}",
         target, added_mass_, base > 0 ? 100 * added_mass_ / base : 0.0, base, added_elements,
-        added_membranes, scaled_nodes));
+        membranes_
+            ? fmt::format(", {:.6g} kg at {:.0f} membrane nodes", added_membranes, scaled_nodes)
+            : std::string()));
   }
   const int n = nf_.num_local;
   nf_.inv_mass.resize(n);

@@ -6,6 +6,7 @@
 // - with a target above that step: the run's step equals the target (first and largest step),
 //   the added mass equals N_q hx hy (k T^2 / hx^2 - rho hz / 2 - mu), T = target / dt_safety;
 // - a target below the cords' step adds nothing and leaves the step as it was;
+// - summary.json's added_mass_kg is that mass, and grip.log says it with the 45 top nodes;
 // - the added mass is inertia: the kinetic energy at t = 0 is 1/2 (M + added) v^2, and the
 //   energy balance closes while the pressure deforms the box (energy_error below 1e-4).
 // Tolerances: 1e-12 relative for the step and the masses (closed forms evaluated in double; the
@@ -16,6 +17,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "app/simulation.hpp"
 #include "tests/support/membrane_box_scene.hpp"
@@ -71,6 +76,25 @@ TEST(MembraneMassScaling, TargetBelowTheCordsStepAddsNothing) {
   const grip::RunResult r = run(b, target);
   EXPECT_EQ(r.added_mass, 0.0);
   EXPECT_NEAR(r.dt_initial / (b.safety * b.dt_cords()), 1.0, 1e-12);
+}
+
+TEST(MembraneMassScaling, SummaryAndLogReportTheAddedMass) {
+  const grip::test::MembraneBox b;
+  const double target = 4.0e-6;
+  grip::RunOptions o;
+  o.output_dir = std::string(GRIP_BINARY_DIR) + "/test_tmp/membrane_mass_scaling";
+  std::filesystem::remove_all(o.output_dir);
+  grip::run_scene(grip::resolve_scene(grip::test::membrane_box_scene(b, target)), o);
+  std::ifstream in(o.output_dir + "/summary.json");
+  ASSERT_TRUE(in.good());
+  const auto s = grip::Json::parse(in);
+  EXPECT_NEAR(s.at("added_mass_kg").get<double>() / b.added_mass(target / b.safety), 1.0, 1e-12);
+  std::ifstream log(o.output_dir + "/grip.log");
+  std::stringstream text;
+  text << log.rdbuf();
+  const std::string line = "kg at 45 membrane nodes";  // (8 + 1) x (4 + 1) top nodes
+  EXPECT_NE(text.str().find("mass scaling to a step of 4e-06 s"), std::string::npos);
+  EXPECT_NE(text.str().find(line), std::string::npos) << text.str();
 }
 
 }  // namespace
