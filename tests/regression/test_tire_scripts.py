@@ -8,7 +8,12 @@ sectors, 4 cells across, shortened ramps: a few seconds each):
     --json writes the same figures; a directory without fields.h5: exit 2, one line on stderr;
   - tire_rolling_report: exit 0, R_e = V / Omega between 0.29 and 0.33 m (the loaded radius
     is about 0.30 m, the free radius 0.317 m), a finite rolling resistance coefficient; a run
-    without a rigid body: exit 2, one line.
+    without a rigid body: exit 2, one line;
+  - scripts/docs/tire_step_study on a tiny `grip study` of the coarse rolling tire (20 ms;
+    runs: mass_scaling_dt 5 us (the coarse tire runs at 3.6 us without it), dt_safety 0.9 and
+    0.6): exit 0, the PNG written, a table row per run, the reference the dt_safety 0.6 run, an
+    added mass only in the mass-scaled row and as a share of the mesh's mass; a directory that
+    is not a study: exit 2, one line.
 Usage: test_tire_scripts.py GRIP_EXECUTABLE WORK_DIR
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
 import json, os, re, shutil, subprocess, sys
@@ -84,5 +89,39 @@ r = sh([grip, "run", os.path.join(repo, "inputs/examples/block_compress.yaml"),
 r = sh([rep, plain])
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_rolling_report on a run without a rigid body: exit {r.returncode}, {r.stderr.strip()}")
+study_dir = os.path.join(work, "step_study")
+study_file = os.path.join(work, "step_study.yaml")
+keys = {"scene.mesh.tire.cells_around": 24, "scene.mesh.tire.cells_across": 4,
+        "scene.mesh.tire.cells_depth": 1, "scene.mesh.tire.cells_sidewall": 2,
+        "scene.loads.inflation.amplitude.end": 0.002,
+        "scene.rigid_bodies.rim.amplitude.start": 0.002,
+        "scene.rigid_bodies.rim.amplitude.end": 0.012, "scene.time.end": 0.02,
+        "scene.output.field_interval": 1.0}
+with open(study_file, "w") as f:
+    f.write("study:\n  scene: " + os.path.join(repo, "inputs/tire/free_rolling.yaml") +
+            "\n  sweep:\n")
+    for k, v in keys.items():
+        f.write(f"    {k}: [{v}, {v}, {v}]\n")
+    f.write("    scene.time.mass_scaling_dt: [5.0e-6, 0.0, 0.0]\n"
+            "    scene.time.dt_safety: [0.9, 0.9, 0.6]\n"
+            "  quantity: {column: spin_rate_rim, at: mean, from: 0.012}\n"
+            f"  output: {study_dir}\n")
+r = sh([grip, "study", study_file])
+check(r.returncode == 0, f"tiny step study: exit {r.returncode} {r.stderr[-200:]}")
+png = os.path.join(work, "step.png")
+r = sh([os.path.join(repo, "scripts", "docs", "tire_step_study"), study_dir, "--from", "0.012",
+        "-o", png])
+check(r.returncode == 0, f"tire_step_study: exit {r.returncode} {r.stderr[-200:]}")
+check(os.path.isfile(png) and os.path.getsize(png) > 1000, "tire_step_study: PNG written")
+table = [l for l in r.stdout.splitlines() if l.startswith("| dt_safety")]
+check(len(table) == 3, f"tire_step_study: a row per run ({len(table)})")
+check("reference: dt_safety 0.6" in r.stdout, "tire_step_study: the reference is dt_safety 0.6")
+added = [re.search(r"\| ([0-9.e+-]+)( \(([0-9.]+) %\))? \| 0\.3", l) for l in table]
+check(len(table) == 3 and all(added) and float(added[0].group(1)) > 0 and added[0].group(3)
+      and all(float(m.group(1)) == 0 for m in added[1:]),
+      "tire_step_study: added mass (with its share) only in the mass-scaled row")
+r = sh([os.path.join(repo, "scripts", "docs", "tire_step_study"), plain])
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
+      f"tire_step_study on a run that is not a study: exit {r.returncode}, {r.stderr.strip()}")
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)
