@@ -76,11 +76,6 @@ struct RigidSurface {
     for (int k = 0; k < 3; ++k) vm[k] = m.v[k] + w * axn[k];
     return true;
   }
-
-  /// Gap, normal and surface velocity at time t (evaluates the motion: not for per-node loops).
-  bool project(const double* x, double t, double& g, double* n, double* vm) const {
-    return project(x, at(t), g, n, vm);
-  }
 };
 
 }  // namespace grip

@@ -5,7 +5,8 @@
 # nodes only). The slip angle steps through 0, 1, 2, 4, 6, 8, 10, 15 deg (60 ms holds), the spin
 # is free. scripts/tire_brush_check compares Fy(alpha) with the brush model of the same
 # footprint half-length, tread shear stiffness and friction (docs/tire.md, "The tread alone").
-# How long it runs: about 10 min on one core.
+# How long it runs: 1183 s on one core at 120 cells around (--set scene.mesh.tire.cells_around=120),
+# with other runs on the machine; about 1.5 times that at the default 160.
 scene:
   title: Tread on a rigid carcass cornering at 60 km/h (the brush model's tire)
   mesh:
