@@ -25,7 +25,9 @@ LinearSolver parse_linear_solver(const std::string& name) {
   if (name == "klu") return LinearSolver::klu;
   if (name == "band") return LinearSolver::band;
   if (name == "spgmr") return LinearSolver::spgmr;
-  throw InputError("thermal.cvode.linear_solver: expected klu, band or spgmr (got " + name + ")");
+  if (name == "columns") return LinearSolver::columns;
+  throw InputError("thermal.cvode.linear_solver: expected klu, band, spgmr or columns (got " +
+                   name + ")");
 }
 
 const char* to_string(LinearSolver s) {
@@ -36,6 +38,8 @@ const char* to_string(LinearSolver s) {
       return "band";
     case LinearSolver::spgmr:
       return "spgmr";
+    case LinearSolver::columns:
+      return "columns";
   }
   return "?";
 }
@@ -53,11 +57,13 @@ CvodeIntegrator::CvodeIntegrator(MPI_Comm comm, int64_t n_local, const CvodeOpti
   int size = 1;
   MPI_Comm_size(comm_, &size);
   parallel_ = size > 1;
-  if (parallel_ && options_.solver != LinearSolver::spgmr)
+  const bool matrix_free =
+      options_.solver == LinearSolver::spgmr || options_.solver == LinearSolver::columns;
+  if (parallel_ && !matrix_free)
     throw InputError(std::string("thermal.cvode.linear_solver: ") + to_string(options_.solver) +
-                     " needs one rank (serial N_Vector); use spgmr on " + std::to_string(size) +
-                     " ranks");
-  if (options_.solver != LinearSolver::spgmr && pattern_ == nullptr)
+                     " needs one rank (serial N_Vector); use spgmr or columns on " +
+                     std::to_string(size) + " ranks");
+  if (!matrix_free && pattern_ == nullptr)
     throw InputError("CvodeIntegrator: klu and band need the Jacobian pattern");
 
   check(SUNContext_Create(parallel_ ? static_cast<void*>(&comm_) : nullptr, &ctx_),
@@ -79,7 +85,19 @@ CvodeIntegrator::CvodeIntegrator(MPI_Comm comm, int64_t n_local, const CvodeOpti
   if (cvode_ == nullptr) throw NumericalFailure("CvodeIntegrator: CVodeCreate failed");
   check(CVodeInit(cvode_, &CvodeIntegrator::rhs_cb, t0, y_), "CVodeInit");
   check(CVodeSetUserData(cvode_, this), "CVodeSetUserData");
-  check(CVodeSStolerances(cvode_, options_.rtol, options_.atol), "CVodeSStolerances");
+  if (!options_.vector_atol) {
+    check(CVodeSStolerances(cvode_, options_.rtol, options_.atol), "CVodeSStolerances");
+  } else {
+    if (static_cast<int64_t>(options_.atol_per_unknown.size()) != n_)
+      throw InputError("CvodeIntegrator: atol_per_unknown needs one value per unknown");
+    N_Vector abstol = N_VClone(y_);
+    if (n_ > 0)
+      std::copy(options_.atol_per_unknown.begin(), options_.atol_per_unknown.end(),
+                N_VGetArrayPointer(abstol));
+    const int flag = CVodeSVtolerances(cvode_, options_.rtol, abstol);  // CVODE keeps a copy
+    N_VDestroy(abstol);
+    check(flag, "CVodeSVtolerances");
+  }
   check(CVodeSetMaxNumSteps(cvode_, options_.max_steps), "CVodeSetMaxNumSteps");
 
   switch (options_.solver) {
@@ -109,22 +127,39 @@ CvodeIntegrator::CvodeIntegrator(MPI_Comm comm, int64_t n_local, const CvodeOpti
     case LinearSolver::spgmr:
       LS_ = SUNLinSol_SPGMR(y_, SUN_PREC_LEFT, options_.krylov_dim, ctx_);
       break;
+    case LinearSolver::columns:
+      // a matrix-embedded solver: CVODE calls only its solve (no lsetup, no solution scaling),
+      // which takes the current gamma from CVODE itself
+      LS_ = SUNLinSolNewEmpty(ctx_);
+      if (LS_ != nullptr) {
+        LS_->content = this;
+        LS_->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; };
+        LS_->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+        LS_->ops->solve = &CvodeIntegrator::columns_solve_cb;
+      }
+      break;
   }
-  if (LS_ == nullptr || (options_.solver != LinearSolver::spgmr && A_ == nullptr))
+  if (LS_ == nullptr || (!matrix_free && A_ == nullptr))
     throw NumericalFailure("CvodeIntegrator: linear solver allocation failed");
   check(CVodeSetLinearSolver(cvode_, LS_, A_), "CVodeSetLinearSolver");
   if (options_.solver == LinearSolver::spgmr) {
     check(CVodeSetJacTimes(cvode_, nullptr, &CvodeIntegrator::jtimes_cb), "CVodeSetJacTimes");
     check(CVodeSetPreconditioner(cvode_, &CvodeIntegrator::psetup_cb, &CvodeIntegrator::psolve_cb),
           "CVodeSetPreconditioner");
-  } else {
+  } else if (options_.solver != LinearSolver::columns) {
     check(CVodeSetJacFn(cvode_, &CvodeIntegrator::jac_cb), "CVodeSetJacFn");
   }
 }
 
 CvodeIntegrator::~CvodeIntegrator() {
   if (cvode_ != nullptr) CVodeFree(&cvode_);
-  if (LS_ != nullptr) SUNLinSolFree(LS_);
+  if (LS_ != nullptr) {
+    if (options_.solver == LinearSolver::columns) {
+      SUNLinSolFreeEmpty(LS_);  // content is this integrator, not owned
+    } else {
+      SUNLinSolFree(LS_);
+    }
+  }
   if (A_ != nullptr) SUNMatDestroy(A_);
   if (ewt_ != nullptr) N_VDestroy(ewt_);
   if (ele_ != nullptr) N_VDestroy(ele_);
@@ -171,6 +206,12 @@ CvodeStats CvodeIntegrator::stats() const {
   s.prec_evals += b.prec_evals, s.prec_solves += b.prec_solves;
   s.jtimes_evals += b.jtimes_evals, s.err_test_fails += b.err_test_fails;
   s.nonlin_iters += b.nonlin_iters, s.nonlin_conv_fails += b.nonlin_conv_fails;
+  if (options_.solver == LinearSolver::columns) {
+    // CVODE counts no setups of a matrix-embedded solver: the solver's own counts, from
+    // construction
+    s.lin_setups = factorizations_;
+    s.prec_solves = block_solves_;
+  }
   return s;
 }
 
@@ -191,6 +232,7 @@ CvodeStats CvodeIntegrator::current_stats() const {
   CVodeGetNumJtimesEvals(cvode_, &s.jtimes_evals);
   CVodeGetLastOrder(cvode_, &s.last_order);
   CVodeGetLastStep(cvode_, &s.last_step);
+
   if (s.steps > 0 && CVodeGetEstLocalErrors(cvode_, ele_) == CV_SUCCESS &&
       CVodeGetErrWeights(cvode_, ewt_) == CV_SUCCESS)
     s.est_local_error = N_VWrmsNorm(ele_, ewt_);
@@ -235,6 +277,21 @@ int CvodeIntegrator::psetup_cb(double, N_Vector, N_Vector, int jok, int* jcur, d
   self(user).system_.preconditioner_setup(gamma);
   *jcur = jok ? SUNFALSE : SUNTRUE;
   return 0;
+}
+
+int CvodeIntegrator::columns_solve_cb(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b,
+                                      double) {
+  CvodeIntegrator& me = *static_cast<CvodeIntegrator*>(S->content);
+  double gamma = 0;
+  if (CVodeGetCurrentGamma(me.cvode_, &gamma) != CV_SUCCESS) return SUNLS_MEM_NULL;
+  if (gamma != me.factored_gamma_) {
+    me.system_.preconditioner_setup(gamma);
+    me.factored_gamma_ = gamma;
+    ++me.factorizations_;
+  }
+  me.system_.preconditioner_solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+  ++me.block_solves_;
+  return SUNLS_SUCCESS;
 }
 
 int CvodeIntegrator::psolve_cb(double, N_Vector, N_Vector, N_Vector r, N_Vector z, double, double,

@@ -7,8 +7,15 @@
 //   rhs(t, y, ydot)                 ydot = f(t, y) on this rank's unknowns,
 //   jacobian_values(t, y, values)   values of J = df/dy on the fixed CSR pattern (klu, band),
 //   jacobian_times(v, Jv)           J v (spgmr, matrix-free),
-//   preconditioner_setup(gamma)     factor P ~ I - gamma J (spgmr),
-//   preconditioner_solve(r, z)      z = P^-1 r (spgmr, left preconditioning).
+//   preconditioner_setup(gamma)     factor P ~ I - gamma J (spgmr; columns),
+//   preconditioner_solve(r, z)      z = P^-1 r (spgmr, left preconditioning; columns: the
+//                                   Newton correction itself).
+// `columns` is a matrix-embedded SUNLinearSolver (SUNLINEARSOLVER_MATRIX_EMBEDDED): CVODE
+// hands it (I - gamma J) x = b and it solves with P in place of I - gamma J, factored again
+// whenever gamma changed or the caller invalidated the factors (invalidate_factors, after a
+// change of the forcing that enters P). With P the column blocks this is a modified Newton
+// iteration that neglects only the coupling between columns; it needs no SUNMatrix, works on
+// serial and parallel vectors alike, and costs O(n) per factorization and per solve.
 // advance_to(t) integrates from the current time to exactly t with CVodeSetStopTime(t) and
 // CV_NORMAL, so CVODE never steps past a time where the caller changes the forcing.
 #include <mpi.h>
@@ -26,9 +33,9 @@ struct _SUNContext;
 
 namespace grip::thermal {
 
-enum class LinearSolver { klu, band, spgmr };
+enum class LinearSolver { klu, band, spgmr, columns };
 
-/// "klu" | "band" | "spgmr" -> LinearSolver; throws InputError otherwise.
+/// "klu" | "band" | "spgmr" | "columns" -> LinearSolver; throws InputError otherwise.
 LinearSolver parse_linear_solver(const std::string& name);
 const char* to_string(LinearSolver s);
 
@@ -51,6 +58,10 @@ class OdeSystem {
 struct CvodeOptions {
   double rtol = 1e-6;
   double atol = 1e-8;
+  /// with vector_atol: per-unknown absolute tolerances of this rank's unknowns (the same
+  /// choice on every rank: CVodeSVtolerances is collective on a parallel vector)
+  bool vector_atol = false;
+  std::vector<double> atol_per_unknown;
   LinearSolver solver = LinearSolver::klu;
   long max_steps = 1000000;  ///< per advance_to call (CVODE's mxstep)
   int krylov_dim = 10;       ///< spgmr: maximum Krylov subspace dimension
@@ -83,6 +94,9 @@ class CvodeIntegrator {
   /// Restarts CVODE (order 1, new initial step) from (t, y): after a change of the state by
   /// the caller (e.g. a new initial field).
   void reinit(double t, const double* y);
+  /// columns: the factors of P are stale (the system's column blocks changed); the next
+  /// solve factors again. No effect for the other solvers.
+  void invalidate_factors() { factored_gamma_ = 0.0; }
 
   double time() const { return t_; }
   const double* state() const;  ///< this rank's unknowns at time()
@@ -101,6 +115,8 @@ class CvodeIntegrator {
                        double gamma, void* user);
   static int psolve_cb(double t, _generic_N_Vector* y, _generic_N_Vector* fy, _generic_N_Vector* r,
                        _generic_N_Vector* z, double gamma, double delta, int lr, void* user);
+  static int columns_solve_cb(_generic_SUNLinearSolver* S, _generic_SUNMatrix* A,
+                              _generic_N_Vector* x, _generic_N_Vector* b, double tol);
   void check(int flag, const char* what) const;
   CvodeStats current_stats() const;
 
@@ -112,6 +128,9 @@ class CvodeIntegrator {
   std::vector<double> jac_values_;  ///< scratch for the band fill (nnz of the pattern)
   int64_t n_ = 0;
   int mu_ = 0, ml_ = 0;
+  double factored_gamma_ = 0.0;  ///< columns: gamma of the current factors (0: none)
+  long factorizations_ = 0;      ///< columns: factorizations of P (counted as lin_setups)
+  long block_solves_ = 0;        ///< columns: solves with P (counted as prec_solves)
   double t_ = 0;
   bool parallel_ = false;
   _SUNContext* ctx_ = nullptr;

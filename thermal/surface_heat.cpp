@@ -59,7 +59,8 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
   if (ghosts && !ghost_update_)
     throw InputError("thermal: a surface with ghost nodes needs a ghost update");
   solver_ = parse_linear_solver(s_.linear_solver);
-  if (ranks_ > 1 || ghosts) solver_ = LinearSolver::spgmr;  // KLU and band need serial vectors
+  // KLU and band need serial vectors; spgmr and columns take parallel ones
+  if ((ranks_ > 1 || ghosts) && solver_ != LinearSolver::columns) solver_ = LinearSolver::spgmr;
 
   L_ = build_surface_laplacian(n_local_, n_owned_, surface.x, surface.quads);
   pos_.resize(n_local_);
@@ -125,7 +126,7 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
   loss_l_.assign(3 * static_cast<std::size_t>(n_owned_), 0.0);
 
   const int64_t N = static_cast<int64_t>(n_owned_) * nc_;
-  if (solver_ != LinearSolver::spgmr) {
+  if (solver_ == LinearSolver::klu || solver_ == LinearSolver::band) {
     // Pattern from the emitted entries: sort and merge per row, remember each entry's slot.
     std::vector<std::pair<int64_t, int64_t>> rc;
     for_each_jacobian_entry([&](int64_t r, int64_t c, double) { rc.emplace_back(r, c); });
@@ -153,9 +154,24 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
   CvodeOptions opt;
   opt.rtol = s_.rtol;
   opt.atol = s_.atol;
+  // The loss accumulators (J/m^2) get the tolerance of the heat that atol K stands for in the
+  // node's whole column (rho c D atol), not atol J/m^2: they are integrals of the temperatures,
+  // whose error they only inherit, and with atol J/m^2 on values that start at 0 they set
+  // CVODE's step instead of the temperatures (the closure input = stored + losses is a linear
+  // invariant of the BDF formula whatever their tolerance).
+  {
+    const double column_depth = layer_ ? s_.layer_thickness : s_.depth;
+    const double atol_loss = s_.atol * s_.rho * s_.c * column_depth;
+    opt.vector_atol = true;
+    opt.atol_per_unknown.assign(N, s_.atol);
+    for (int n = 0; n < n_owned_; ++n)
+      for (int j = nT_; j < nc_; ++j) opt.atol_per_unknown[pos_[n] * nc_ + j] = atol_loss;
+  }
   opt.solver = solver_;
   cvode_ = std::make_unique<CvodeIntegrator>(
-      comm_, N, opt, *this, solver_ == LinearSolver::spgmr ? nullptr : &pattern_, 0.0, y0.data());
+      comm_, N, opt, *this,
+      solver_ == LinearSolver::spgmr || solver_ == LinearSolver::columns ? nullptr : &pattern_, 0.0,
+      y0.data());
   update_surface_temperature();
 }
 
@@ -188,6 +204,7 @@ void SurfaceHeat::set_forcing(const double* q_into_body, const unsigned char* in
     MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_LOR, comm_);
     changed = any != 0;
   }
+  if (changed) cvode_->invalidate_factors();  // the contact flags and areas enter the blocks
   if (changed && s_.reinit_on_forcing_change) cvode_->reinit(cvode_->time(), cvode_->state());
 }
 

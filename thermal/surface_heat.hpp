@@ -31,8 +31,10 @@
 //
 // MPI. On one rank the vector is N_Vector_Serial and the linear solver the one asked for. On
 // more ranks (or with ghost nodes) the vector is N_Vector_Parallel over the owned unknowns and
-// the solver is spgmr with the column block-Jacobi preconditioner whatever linear_solver says
-// (KLU and band need serial vectors): stats().solver tells which one ran. The lateral term
+// the solver is spgmr with the column block-Jacobi preconditioner when klu or band was asked
+// for (they need serial vectors); `columns` (the Newton correction from the column blocks
+// alone, solved directly: cvode_integrator.hpp) runs on any number of ranks. stats().solver
+// tells which one ran. The lateral term
 // needs ghost temperatures: `ghost_update(values, ncomp)` is called once per right-hand side
 // (and Jacobian-vector product) with the node-major array of all local nodes, owned part
 // filled; it must fill the ghost part from the owners. On more than one rank it is called on

@@ -525,9 +525,13 @@ SchemaNode thermal_schema() {
   SchemaNode cv = map_node("CVODE (BDF) settings.");
   cv.add("rtol", real_node("Relative tolerance.", 1.0e-6).positive());
   cv.add("atol", real_node("Absolute tolerance.", 1.0e-8).positive().units("K"));
-  cv.add("linear_solver", enum_node("Linear solver (on more than one rank always spgmr with "
-                                    "the column block-Jacobi preconditioner).",
-                                    {"klu", "band", "spgmr"}, "klu"));
+  cv.add("linear_solver",
+         enum_node("Linear solver of CVODE's Newton iteration: klu, band (sparse or banded LU "
+                   "of I - gamma J; one rank only: on more they become spgmr), spgmr (GMRES "
+                   "with the column block-Jacobi preconditioner), columns (the column blocks "
+                   "of I - gamma J solved directly, the coupling between columns left to the "
+                   "Newton iteration; any number of ranks, the cheapest on large surfaces).",
+                   {"klu", "band", "spgmr", "columns"}, "klu"));
   cv.add("lateral_jacobian",
          bool_node("klu/band: include the lateral (surface) conduction between nodes in the "
                    "Newton matrix (exact Newton, but 3-D fill-in); false: its column blocks.",

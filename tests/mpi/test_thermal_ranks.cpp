@@ -129,38 +129,49 @@ TEST(ThermalRanks, TwoRanksMatchOneRank) {
   };
   SurfaceHeat heat(settings("klu"), mine.surface, MPI_COMM_WORLD, ghost_update);
   EXPECT_EQ(heat.linear_solver(), grip::thermal::LinearSolver::spgmr);  // the MPI rule
+  // `columns` keeps its solver on 2 ranks (the column blocks are local): run beside it
+  SurfaceHeat cols(settings("columns"), mine.surface, MPI_COMM_WORLD, ghost_update);
+  EXPECT_EQ(cols.linear_solver(), grip::thermal::LinearSolver::columns);
   for (int k = 0; k < steps; ++k) {
     forcing(heat, mine, k);
     heat.advance_to(2e-4 * (k + 1));
+    forcing(cols, mine, k);
+    cols.advance_to(2e-4 * (k + 1));
   }
   const auto st = heat.stats();
   EXPECT_EQ(st.solver, grip::thermal::LinearSolver::spgmr);
-  EXPECT_GE(calls, st.rhs_evals);  // one exchange per RHS (and per J v)
+  EXPECT_EQ(cols.stats().solver, grip::thermal::LinearSolver::columns);
+  EXPECT_GE(calls, st.rhs_evals + cols.stats().rhs_evals);  // one exchange per RHS (and J v)
   // 1-rank spgmr and 2-rank spgmr are the same algorithm up to the order of the reductions:
   // they agree to round-off amplified by the adaptive step control. Against klu the bound is
   // the sum of the two global time errors: 1e-4 K at rtol 1e-8 on T ~ 300 K (30 rtol T each,
   // as in the unit test), the rise being ~20 K.
-  double d_spgmr = 0, d_klu = 0, rise = 0;
+  double d_spgmr = 0, d_klu = 0, rise = 0, d_cols = 0;
   for (int n = 0; n < heat.num_owned(); ++n) {
     const int g = mine.global[n];
     d_spgmr = std::max(d_spgmr, std::abs(heat.surface_temperature()[n] - ref[1][g]));
     d_klu = std::max(d_klu, std::abs(heat.surface_temperature()[n] - ref[0][g]));
+    d_cols = std::max(d_cols, std::abs(cols.surface_temperature()[n] - ref[0][g]));
+    EXPECT_NEAR(cols.surface_temperature()[n], ref[0][g], 1e-4) << "columns, node " << g;
     rise = std::max(rise, heat.surface_temperature()[n] - 293.15);
     EXPECT_NEAR(heat.surface_temperature()[n], ref[0][g], 1e-4) << "node " << g;
     EXPECT_NEAR(heat.surface_temperature()[n], ref[1][g], 1e-4) << "node " << g;
   }
   std::printf(
-      "rank %d: max |2 ranks - 1 rank| = %.2e K (spgmr), %.2e K (klu); max rise %.2f K; "
-      "steps %ld, ghost updates %ld\n",
-      rank, d_spgmr, d_klu, rise, st.steps, calls);
+      "rank %d: max |2 ranks - 1 rank| = %.2e K (spgmr), %.2e K (klu), columns on 2 ranks - klu "
+      "%.2e K; max rise %.2f K; steps %ld, ghost updates %ld\n",
+      rank, d_spgmr, d_klu, d_cols, rise, st.steps, calls);
   EXPECT_GT(rise, 1.0);
-  double d_local[2] = {d_spgmr, d_klu}, d_all[2];
-  MPI_Allreduce(d_local, d_all, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  double d_local[3] = {d_spgmr, d_klu, d_cols}, d_all[3];
+  MPI_Allreduce(d_local, d_all, 3, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   const char* tr = "thermal strip 12 x 5 on 2 ranks (ghosts by MPI_Sendrecv)";
   grip::test::record(tr, "max |2 ranks - 1 rank spgmr|", d_all[0], 1e-4)
       .unit("K")
       .note("same algorithm up to the order of the reductions");
   grip::test::record(tr, "max |2 ranks - 1 rank klu|", d_all[1], 1e-4)
+      .unit("K")
+      .note("sum of the two global time errors at rtol 1e-8");
+  grip::test::record(tr, "max |2 ranks columns - 1 rank klu|", d_all[2], 1e-4)
       .unit("K")
       .note("sum of the two global time errors at rtol 1e-8");
   // energy over both ranks: the input equals the 1-rank one, and closes

@@ -90,7 +90,8 @@ TEST(SurfaceHeat, SettingsErrorMessages) {
   EXPECT_EQ(message(t), "thermal.columns.cells: expected >= 1 (got 0)");
   t = ThermalSettings();
   t.linear_solver = "lapack";
-  EXPECT_EQ(message(t), "thermal.cvode.linear_solver: expected klu, band or spgmr (got lapack)");
+  EXPECT_EQ(message(t),
+            "thermal.cvode.linear_solver: expected klu, band, spgmr or columns (got lapack)");
   SurfaceTopology empty;  // no node on the only rank
   try {
     SurfaceHeat heat(ThermalSettings(), empty, MPI_COMM_SELF);
@@ -327,7 +328,7 @@ TEST(SurfaceHeat, SolversAgreeAndEnergyCloses) {
   // generous 30 rtol T per run, over 10 syncs); the rise is ~10 K.
   const int nx = 6, ny = 4;  // small: the band LU costs N ml (ml + mu), ml = 7 nodes x 9
   std::vector<std::vector<double>> Ts;
-  for (const char* solver : {"klu", "band", "spgmr"}) {
+  for (const char* solver : {"klu", "band", "spgmr", "columns"}) {
     SurfaceHeat heat(mixed_settings(solver), patch(nx, ny, 0.5e-3));
     for (int k = 1; k <= 10; ++k) {  // the forcing moves every 1 ms (a rolling contact)
       mixed_forcing(heat, nx, k);
@@ -355,22 +356,25 @@ TEST(SurfaceHeat, SolversAgreeAndEnergyCloses) {
                        std::string("energy residual / input, ") + solver, e.residual() / e.input,
                        1e-6);
     grip::test::record("graded columns, moving flux, convection, lateral (10 syncs)",
-                       std::string("CVODE steps, ") + solver,
-                       double(st.steps), NAN)
+                       std::string("CVODE steps, ") + solver, double(st.steps), NAN)
         .info()
         .note(std::to_string(st.rhs_evals) + " RHS evaluations");
     double Tmax = 0;
     for (double T : Ts.back()) Tmax = std::max(Tmax, T - 293.15);
     EXPECT_GT(Tmax, 1.0);  // the test heats the surface noticeably
   }
-  double d_band = 0, d_spgmr = 0;
+  double d_band = 0, d_spgmr = 0, d_cols = 0;
   for (std::size_t n = 0; n < Ts[0].size(); ++n) {
     EXPECT_NEAR(Ts[1][n], Ts[0][n], 1e-4) << "band vs klu, node " << n;
     EXPECT_NEAR(Ts[2][n], Ts[0][n], 1e-4) << "spgmr vs klu, node " << n;
+    EXPECT_NEAR(Ts[3][n], Ts[0][n], 1e-4) << "columns vs klu, node " << n;
     d_band = std::max(d_band, std::abs(Ts[1][n] - Ts[0][n]));
     d_spgmr = std::max(d_spgmr, std::abs(Ts[2][n] - Ts[0][n]));
+    d_cols = std::max(d_cols, std::abs(Ts[3][n] - Ts[0][n]));
   }
-  std::printf("max |band - klu| = %.2e K, max |spgmr - klu| = %.2e K\n", d_band, d_spgmr);
+  std::printf(
+      "max |band - klu| = %.2e K, max |spgmr - klu| = %.2e K, max |columns - klu| = %.2e K\n",
+      d_band, d_spgmr, d_cols);
   grip::test::record("graded columns, moving flux, convection, lateral (10 syncs)",
                      "max |band - klu|", d_band, 1e-4)
       .unit("K")
@@ -378,6 +382,10 @@ TEST(SurfaceHeat, SolversAgreeAndEnergyCloses) {
   grip::test::record("graded columns, moving flux, convection, lateral (10 syncs)",
                      "max |spgmr - klu|", d_spgmr, 1e-4)
       .unit("K");
+  grip::test::record("graded columns, moving flux, convection, lateral (10 syncs)",
+                     "max |columns - klu|", d_cols, 1e-4)
+      .unit("K")
+      .note("columns: Newton with the column blocks only");
 }
 
 TEST(SurfaceHeat, JacobianAndPreconditionerAreExact) {

@@ -112,55 +112,63 @@ double interp(const std::vector<double>& x, const std::vector<double>& y, double
 }  // namespace
 
 TEST(ThermalCoupling, SlidingBlockMatchesDuhamelOfItsOwnFlux) {
-  const grip::RunResult r = run(scene(R"({"mu0": 0.5, "k": 0.0, "p_ref": 0.3e6})", 1e-4, "klu"));
-  const int ct = r.column("time"), cd = r.column("frictional_dissipation"),
-            cT = r.column("mean_contact_temperature");
-  // q_i on [t_{i-1}, t_i] from the dissipation at the history rows (which are the sync times)
-  std::vector<double> t, q;
-  for (size_t j = 1; j < r.history.size(); ++j) {
-    const double dt = r.history[j][ct] - r.history[j - 1][ct];
-    if (dt <= 0) continue;
-    t.push_back(r.history[j][ct]);
-    q.push_back(kBeta * (r.history[j][cd] - r.history[j - 1][cd]) / (dt * kArea));
-  }
-  // Budget: the 40-cell column (first cell 2.3 um, 1.1 grading) resolves the diffusion length
-  // sqrt(kappa t) = 17-35 um of t = 2.5-10 ms with a second-order surface value: error ~ (dz/l)^2
-  // < 1e-2 at the first flux jumps, decaying after; rtol 1e-6; depth 1 mm >> 35 um. 1% of the
-  // temperature rise.
-  double worst = 0;
-  for (size_t j = 0; j < t.size(); ++j) {
-    if (t[j] < 0.005) continue;
-    double s = 0;
-    for (size_t i = 0; i <= j; ++i) {
-      const double a = i == 0 ? t[0] - 1e-4 : t[i - 1];
-      s += q[i] * (std::sqrt(t[j] - a) - std::sqrt(t[j] - t[i]));
+  // klu (the default) and columns (Newton with the column blocks only): the same bounds
+  for (const std::string solver : {"klu", "columns"}) {
+    const grip::RunResult r =
+        run(scene(R"({"mu0": 0.5, "k": 0.0, "p_ref": 0.3e6})", 1e-4, solver.c_str()));
+    const int ct = r.column("time"), cd = r.column("frictional_dissipation"),
+              cT = r.column("mean_contact_temperature");
+    // q_i on [t_{i-1}, t_i] from the dissipation at the history rows (which are the sync times)
+    std::vector<double> t, q;
+    for (size_t j = 1; j < r.history.size(); ++j) {
+      const double dt = r.history[j][ct] - r.history[j - 1][ct];
+      if (dt <= 0) continue;
+      t.push_back(r.history[j][ct]);
+      q.push_back(kBeta * (r.history[j][cd] - r.history[j - 1][cd]) / (dt * kArea));
     }
-    const double dT_ref = 2.0 / (kE * std::sqrt(kPi)) * s;
-    // history row j+1 is time t[j]
-    const double dT = r.history[j + 1][cT] - kT0;
-    worst = std::max(worst, std::abs(dT - dT_ref) / dT_ref);
+    // Budget: the 40-cell column (first cell 2.3 um, 1.1 grading) resolves the diffusion length
+    // sqrt(kappa t) = 17-35 um of t = 2.5-10 ms with a second-order surface value: error ~ (dz/l)^2
+    // < 1e-2 at the first flux jumps, decaying after; rtol 1e-6; depth 1 mm >> 35 um. 1% of the
+    // temperature rise.
+    double worst = 0;
+    for (size_t j = 0; j < t.size(); ++j) {
+      if (t[j] < 0.005) continue;
+      double s = 0;
+      for (size_t i = 0; i <= j; ++i) {
+        const double a = i == 0 ? t[0] - 1e-4 : t[i - 1];
+        s += q[i] * (std::sqrt(t[j] - a) - std::sqrt(t[j] - t[i]));
+      }
+      const double dT_ref = 2.0 / (kE * std::sqrt(kPi)) * s;
+      // history row j+1 is time t[j]
+      const double dT = r.history[j + 1][cT] - kT0;
+      worst = std::max(worst, std::abs(dT - dT_ref) / dT_ref);
+    }
+    std::printf(
+        "%s, constant mu: mean contact temperature vs Duhamel of the run's flux: worst %.3e\n",
+        solver.c_str(), worst);
+    EXPECT_LT(worst, 1e-2);
+    const std::string c1_name =
+        "thermal coupling, thin block sliding at 0.5 m/s, constant mu = 0.5" +
+        (solver == "klu" ? std::string() : ", linear solver " + solver);
+    const char* c1 = c1_name.c_str();
+    grip::test::record(c1, "mean contact temperature vs Duhamel of the run's flux (t > 5 ms)",
+                       worst, 1e-2)
+        .note("column discretisation (dz/l)^2 below 1e-2, rtol 1e-6");
+    // energy closure (linear multistep methods conserve the discrete energy, a linear invariant,
+    // to the Newton tolerance): 1e-6 is far above round-off, far below any bookkeeping error
+    const double D = r.final_value("frictional_dissipation");
+    const double closure = (D - r.final_value("heat_into_body") - r.final_value("heat_to_road") -
+                            r.final_value("heat_losses")) /
+                           D;
+    std::printf("energy closure: %.3e of %.4f J\n", closure, D);
+    EXPECT_LT(std::abs(closure), 1e-6);
+    EXPECT_NEAR(r.final_value("heat_to_road") / D, 1 - kBeta, 1e-12);
+    grip::test::record(c1, "energy closure (dissipation - stored - road - losses) / dissipation",
+                       std::abs(closure), 1e-6);
+    grip::test::record(c1, "road share of the heat", r.final_value("heat_to_road") / D, 1e-12)
+        .reference(1 - kBeta)
+        .note("effusivity partition 1 - beta");
   }
-  std::printf("constant mu: mean contact temperature vs Duhamel of the run's flux: worst %.3e\n",
-              worst);
-  EXPECT_LT(worst, 1e-2);
-  const char* c1 = "thermal coupling, thin block sliding at 0.5 m/s, constant mu = 0.5";
-  grip::test::record(c1, "mean contact temperature vs Duhamel of the run's flux (t > 5 ms)",
-                     worst, 1e-2)
-      .note("column discretisation (dz/l)^2 below 1e-2, rtol 1e-6");
-  // energy closure (linear multistep methods conserve the discrete energy, a linear invariant,
-  // to the Newton tolerance): 1e-6 is far above round-off, far below any bookkeeping error
-  const double D = r.final_value("frictional_dissipation");
-  const double closure = (D - r.final_value("heat_into_body") - r.final_value("heat_to_road") -
-                          r.final_value("heat_losses")) /
-                         D;
-  std::printf("energy closure: %.3e of %.4f J\n", closure, D);
-  EXPECT_LT(std::abs(closure), 1e-6);
-  EXPECT_NEAR(r.final_value("heat_to_road") / D, 1 - kBeta, 1e-12);
-  grip::test::record(c1, "energy closure (dissipation - stored - road - losses) / dissipation",
-                     std::abs(closure), 1e-6);
-  grip::test::record(c1, "road share of the heat", r.final_value("heat_to_road") / D, 1e-12)
-      .reference(1 - kBeta)
-      .note("effusivity partition 1 - beta");
 }
 
 TEST(ThermalCoupling, TemperatureDependentFrictionMatchesVolterraAndConvergesInTheInterval) {
@@ -212,7 +220,8 @@ TEST(ThermalCoupling, TemperatureDependentFrictionMatchesVolterraAndConvergesInT
   EXPECT_LT(o2, 1.3);
   for (int i = 0; i < 3; ++i)
     grip::test::record("thermal coupling, mu(T) wlf_savkoor",
-                       "|T(20 ms) difference| as the interval halves", std::abs(final_T[i] - final_T[i + 1]), NAN)
+                       "|T(20 ms) difference| as the interval halves",
+                       std::abs(final_T[i] - final_T[i + 1]), NAN)
         .info()
         .level("coupling interval", intervals[i + 1])
         .unit("K");
