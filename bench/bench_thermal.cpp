@@ -4,7 +4,7 @@
 // of 2e5 W/m^2 a quarter of the surface wide moves by one node every coupling interval of
 // 0.1 ms (10 syncs, each a set_forcing + advance_to). Run by solver (klu, band, spgmr,
 // columns) and n. BM_ThermalTolerance: the cost and the error of the surface temperature
-// against an rtol = 1e-10 run, by rtol (atol = rtol K), columns, 50 x 50.
+// against an rtol = atol = 1e-10 run, by rtol (atol 1e-8 K), columns, 50 x 50.
 // The band solver stores N (2 ml + mu + 1) doubles with ml = mu = 21 (n + 1): it is run on
 // small surfaces only (100 x 100 would need 10.7 GB).
 #include <benchmark/benchmark.h>
@@ -134,8 +134,7 @@ void BM_ThermalTolerance(benchmark::State& state) {
     SurfaceHeat heat(r, surface);
     ref = roll_1ms(heat, n);
   }
-  t.rtol = rtol;
-  t.atol = rtol;  // K: rtol of 1 K, far below rtol T
+  t.rtol = rtol;  // atol stays the scene default 1e-8 K: rtol T ~ 300 rtol K sets the error
   grip::thermal::CvodeStats st;
   double err = 0, rise = 0;
   for (auto _ : state) {

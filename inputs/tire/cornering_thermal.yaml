@@ -80,5 +80,8 @@ scene:
     partition: {type: effusivity, road_effusivity: 1500.0}
     convection: 50.0
     coupling_interval: 1.0e-4
+    # the column blocks solved directly: the cheapest Newton solve on a tread-sized surface
+    # (docs/thermal.md, "Cost")
+    cvode: {linear_solver: columns}
   time: {end: 0.25}
   output: {directory: out/tire/cornering_thermal, history_interval: 1.0e-4, field_interval: 0.025}
