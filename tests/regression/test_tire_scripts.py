@@ -14,7 +14,8 @@ sectors, 4 cells across, shortened ramps: a few seconds each):
     0.6): exit 0, the PNG written, a table row per run, the reference the dt_safety 0.6 run, an
     added mass only in the mass-scaled row and as a share of the mesh's mass; a directory that
     is not a study: exit 2, one line.
-  - tire_study and tire_maps (below).
+  - tire_study and tire_maps (below);
+  - tire_thermal on the coarse cornering tire with the thermal model (below).
 Usage: test_tire_scripts.py GRIP_EXECUTABLE WORK_DIR
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
 import json, os, re, shutil, subprocess, sys
@@ -164,5 +165,41 @@ check(len(table) == 3 and all(added) and float(added[0].group(1)) > 0 and added[
 r = sh([os.path.join(repo, "scripts", "docs", "tire_step_study"), plain])
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_step_study on a run that is not a study: exit {r.returncode}, {r.stderr.strip()}")
+# scripts/tire_thermal on the coarse tire (30 ms: the slip angle 6 deg from 12 ms): exit 0; the
+# thermal run heats the contact (mean contact temperature above T0; measured 3.0 K), the
+# isothermal one has no thermal model; both pull the tire to -y (Fy < 0); the thermal model's time and CVODE's
+# statistics (the columns solver of the scene) reported; the PNGs and report.md written; a
+# window of 0 and an output directory without runs: exit 2, one line each.
+tt = os.path.join(work, "thermal")
+thermal_keys = coarse_study + [
+    "--set", "scene.rigid_surfaces.road.slip_angle.amplitude.times=[0.010, 0.012]",
+    "--set", "scene.time.end=0.03", "--set", "scene.output.field_interval=0.03"]
+r = sh([os.path.join(repo, "scripts", "tire_thermal"), "--grip", grip, "--out", tt,
+        "--window", "0.01", *thermal_keys])
+check(r.returncode == 0, f"tire_thermal: exit {r.returncode} {r.stderr[-300:]}")
+try:
+    res = json.load(open(os.path.join(tt, "results.json")))["runs"]
+    th, iso = res["thermal"], res["isothermal"]
+    check(th["mean_contact_T_K"] > th["T0_K"] + 1e-3,
+          f"thermal run: mean contact T - T0 = {th['mean_contact_T_K'] - th['T0_K']:.4f} K > 0")
+    check("mean_contact_T_K" not in iso and "cvode" not in iso,
+          "isothermal run: no thermal model, no temperature reported")
+    check(th["Fy_N"] < 0 and iso["Fy_N"] < 0,
+          f"Fy < 0 at 6 deg: {th['Fy_N']:.0f} N (thermal), {iso['Fy_N']:.0f} N (isothermal)")
+    check(th["thermal_s"] > 0 and iso["thermal_s"] == 0,
+          f"thermal time {th['thermal_s']:.2f} s, none in the isothermal run")
+    check(th["cvode"]["linear_solver"] == "columns" and th["cvode"]["cvode_steps"] > 0,
+          f"CVODE statistics: {th['cvode']['linear_solver']}, {th['cvode']['cvode_steps']} steps")
+    for f in ("report.md", "tire_thermal_history.png", "tire_thermal_map.png"):
+        check(os.path.getsize(os.path.join(tt, f)) > 500, f"tire_thermal: {f} written")
+except (KeyError, ValueError, FileNotFoundError) as e:
+    check(False, f"tire_thermal results parsed: {e}")
+r = sh([os.path.join(repo, "scripts", "tire_thermal"), "--window", "0", "--out", tt])
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
+      f"tire_thermal --window 0: exit {r.returncode}, {r.stderr.strip()}")
+r = sh([os.path.join(repo, "scripts", "tire_thermal"), "--report-only", "--out",
+        os.path.join(work, "no_runs")])
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
+      f"tire_thermal --report-only without runs: exit {r.returncode}, {r.stderr.strip()}")
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)
