@@ -49,7 +49,7 @@ ContactPair::ContactPair(std::vector<std::array<int, 4>> faces, std::vector<doub
   const int ns = num_slave();
   // penalty stiffness, reference area and characteristic length, as shares of the faces,
   // assembled over ranks: k_s = penalty_scale sum_f M A_f^2 / V_e / 4
-  scratch_.assign(3 * size_t(num_local), 0.0);
+  scratch_.assign(4 * size_t(num_local), 0.0);  // up to 4 area components per node (areas())
   const std::vector<double> zero(3 * size_t(num_local), 0.0);
   for (size_t f = 0; f < faces_.size(); ++f) {
     double a[3];
@@ -127,7 +127,8 @@ double ContactPair::stable_step(double dt_e) const {
 //        g = pcam_gap x face length, so that the area is a continuous function of the
 //        positions (docs/theory.md).
 void ContactPair::areas(const double* x0, const double* u, bool pcam, const Assemble& assemble) {
-  const int nc = pcam ? 3 : 2;
+  const bool geo = pcam && prm_.pcam_penetrated_floor;
+  const int nc = pcam ? (geo ? 4 : 3) : 2;
   std::fill(scratch_.begin(), scratch_.begin() + size_t(nc) * num_local_, 0.0);
   for (const auto& q : faces_) {
     double a[3];
@@ -137,7 +138,8 @@ void ContactPair::areas(const double* x0, const double* u, bool pcam, const Asse
         pcam ? std::exp(prm_.pcam_alpha *
                         (0.25 * (share_[q[0]] + share_[q[1]] + share_[q[2]] + share_[q[3]]) - 1.0))
              : 0.0;
-    for (int s : q) {
+    for (int k = 0; k < 4; ++k) {
+      const int s = q[k];
       const double* n = &nm_[3 * size_t(s)];
       const double an = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
       const double Ap = 0.25 * std::abs(an);
@@ -148,6 +150,16 @@ void ContactPair::areas(const double* x0, const double* u, bool pcam, const Asse
       o[0] += An;
       o[1] += r * r * (3.0 - 2.0 * r) * Ap;
       if (pcam) o[2] += w * Ap;
+      if (geo && gap_[s] < 0.0) {
+        // penetrated part of s's quarter face: along each face edge from s the gap is linear,
+        // below the road up to t = g_s / (g_s - g_nb) of the edge (1 if the neighbour is in
+        // too); the quarter spans half of each edge: fraction min(1, 2 t_a) min(1, 2 t_b)
+        const double gs = gap_[s];
+        const auto reach = [gs](double gn) {
+          return gn <= 0.0 ? 1.0 : std::min(1.0, 2.0 * gs / (gs - gn));
+        };
+        o[3] += reach(gap_[q[(k + 1) % 4]]) * reach(gap_[q[(k + 3) % 4]]) * Ap;
+      }
     }
   }
   assemble(scratch_.data(), nc);
@@ -156,7 +168,7 @@ void ContactPair::areas(const double* x0, const double* u, bool pcam, const Asse
     A_nodal_[s] = o[0];
     A_rf_[s] = o[1];
     // A_min: a small fraction of the nodal area, so that p stays finite
-    if (pcam) A_pcam_[s] = std::max(o[2], prm_.area_floor * o[0]);
+    if (pcam) A_pcam_[s] = std::max(geo ? std::max(o[2], o[3]) : o[2], prm_.area_floor * o[0]);
   }
 }
 

@@ -31,6 +31,11 @@ struct ContactParams {
   /// A_min as a fraction of the node's nodal area: below w(1/4) = 3e-7 of alpha = 20 it only
   /// acts where the projected area vanishes (a node whose faces are all normal to the road)
   double area_floor = 1e-6;
+  /// PCAM: also floor the area at the node's penetrated projected area (the part of each of
+  /// its quarter faces below the road, by linear interpolation of the gaps along the face's
+  /// edges; docs/theory.md, "PCAM floor"), so that a node in contact whose faces are all
+  /// partly lifted (an edge a rib rolls onto) keeps the area it really presses on
+  bool pcam_penetrated_floor = false;
   FrictionLaw law;
 };
 

@@ -112,6 +112,7 @@ ContactSetup build_contact(const Json& scene, const Json& c, const std::string& 
   prm.pcam = c.at("area") == "pcam";
   prm.pcam_alpha = c.at("pcam_alpha");
   prm.pcam_gap = c.at("pcam_gap");
+  prm.pcam_penetrated_floor = c.at("pcam_floor").get<std::string>() == "penetrated";
   const Json& fr = c.at("friction");
   prm.elastic_slip = fr.at("elastic_slip");
   FrictionLaw& law = prm.law;

@@ -472,6 +472,14 @@ SchemaNode contact_schema() {
                   "not a length), so that the PCAM area is continuous in the positions.",
                   0.25)
             .positive());
+  c.add("pcam_floor",
+        enum_node("(grip) Lower bound of a node's PCAM area: `nodal_fraction` (1e-6 of its nodal "
+                  "area: it only keeps p finite) or `penetrated` (also the node's penetrated "
+                  "projected area: the part of each of its quarter faces below the road, by "
+                  "linear interpolation of the gaps along the face edges; it bounds the pressure "
+                  "of a node whose faces are all partly lifted, such as an edge a tread rib "
+                  "rolls onto).",
+                  {"nodal_fraction", "penetrated"}, "nodal_fraction"));
   c.add("friction", friction_schema());
   return c;
 }

@@ -21,13 +21,14 @@ struct Faces {
 };
 
 grip::ContactPair make_pair(const Faces& s, bool pcam, double alpha = 20.0, double floor = 0.0,
-                            double pcam_gap = 1e-4) {
+                            double pcam_gap = 1e-4, bool penetrated_floor = false) {
   grip::RigidSurface road;  // plane z = 0, normal +z
   grip::ContactParams p;
   p.pcam = pcam;
   p.pcam_gap = pcam_gap;  // default here: 1e-4 of the unit face, the PCAM paper's binary count
   p.area_floor = floor;
   p.pcam_alpha = alpha;
+  p.pcam_penetrated_floor = penetrated_floor;
   const int n = static_cast<int>(s.x0.size() / 3);
   auto identity = [](double*, int) {};
   return grip::ContactPair(s.faces, std::vector<double>(s.faces.size(), 1e6), s.x0.data(),
@@ -202,6 +203,66 @@ TEST(Pcam, TiltedSideFaceAddsNothingWithTheDefaultShare) {
   const double expect = 0.25 + 0.25 * s30 * std::exp(-10.0);
   EXPECT_NEAR(pair.area_pcam()[0], expect, 1e-9);
   EXPECT_GT(pair.area_nodal()[0], 0.49);  // nodal: bottom + side, 1/4 + 1/4
+}
+
+TEST(Pcam, PenetratedFloorOfANodeWhoseFacesAreAllLifted) {
+  // A unit face with node 0 pressed g0 = 1e-3 below the plane and the other three g1 = 3e-3
+  // above it (an edge node whose neighbours lifted): the gap is linear along the edges 0-1 and
+  // 0-3, below the plane up to t = g0 / (g0 + g1) = 1/4 of each; node 0's quarter face spans
+  // half of each edge, so (2 t)^2 = 1/4 of it is below: the floor is 1/4 x 1/4 = 1/16 of the
+  // face (its projection is 1 - O(1e-6)). PCAM alone (the binary count: phi = 1/4) gives
+  // w(1/4)/4 = 7.6e-8. With every node in contact the floor is the projected quarter, which
+  // is PCAM's own area (w = 1): the floor then changes nothing.
+  const double g0 = 1e-3, g1 = 3e-3;
+  Faces s;
+  s.x0 = {0, 0, g1, 1, 0, g1, 1, 1, g1, 0, 1, g1};
+  s.u.assign(12, 0.0);
+  s.u[2] = -g1 - g0;
+  s.v.assign(12, 0.0);
+  s.mass.assign(4, 1.0);
+  s.f.assign(12, 0.0);
+  s.faces = {{0, 1, 2, 3}};
+  auto plain = make_pair(s, true, 20.0, 0.0, 1e-4, false);
+  auto floored = make_pair(s, true, 20.0, 0.0, 1e-4, true);
+  for (auto* p : {&plain, &floored})
+    p->apply(s.x0.data(), s.u.data(), s.v.data(), 1e-6, 0.0, nullptr, s.f.data(),
+             [](double*, int) {});
+  const double t = g0 / (g0 + g1), expect = std::pow(std::min(1.0, 2 * t), 2) / 4;
+  EXPECT_NEAR(plain.area_pcam()[0], std::exp(-15.0) / 4, 1e-6 * std::exp(-15.0));
+  EXPECT_NEAR(floored.area_pcam()[0], expect, 1e-5 * expect);
+  grip::test::record("PCAM penetrated floor, one node of a unit face pressed 1 mm, 3 lifted 3 mm",
+                     "node area / (2 g0/(g0+g1))^2/4 - 1",
+                     std::abs(floored.area_pcam()[0] / expect - 1), 1e-5)
+      .note("the quarter face's part below the plane by linear gaps; PCAM alone 7.6e-8");
+  // all four nodes in: the floor is PCAM's area itself
+  for (int a = 0; a < 4; ++a) s.u[3 * a + 2] = -g1 - g0;
+  auto all_in = make_pair(s, true, 20.0, 0.0, 1e-4, true);
+  auto all_in_plain = make_pair(s, true, 20.0, 0.0, 1e-4, false);
+  for (auto* p : {&all_in, &all_in_plain})
+    p->apply(s.x0.data(), s.u.data(), s.v.data(), 1e-6, 0.0, nullptr, s.f.data(),
+             [](double*, int) {});
+  for (int a = 0; a < 4; ++a)
+    EXPECT_NEAR(all_in.area_pcam()[a], all_in_plain.area_pcam()[a], 1e-15);
+  // a side face rising from a pressed bottom node: its upper nodes are a face height off the
+  // plane, so its penetrated part is g0/(g0 + 1) of it: the floor adds 1e-3 of its projection
+  Faces w;
+  const double c30 = std::cos(M_PI / 6), s30 = 0.5;
+  w.x0 = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 1, -s30, c30, 0, -s30, c30};
+  w.u.assign(18, 0.0);
+  for (int a = 0; a < 4; ++a) w.u[3 * a + 2] = -g0;
+  w.v.assign(18, 0.0);
+  w.mass.assign(6, 1.0);
+  w.f.assign(18, 0.0);
+  w.faces = {{0, 3, 2, 1}, {0, 1, 4, 5}};
+  auto side = make_pair(w, true, 20.0, 0.0, grip::ContactParams().pcam_gap, true);
+  side.apply(w.x0.data(), w.u.data(), w.v.data(), 1e-6, 0.0, nullptr, w.f.data(),
+             [](double*, int) {});
+  // bottom 1/4 in full; the side face's quarter at node 0: edge 0-1 on the plane (t = 1), edge
+  // 0-5 up the face (2 t = 2 g0/(g0 + c30 + g0)); the max of PCAM and the floor per node
+  const double t_up = 2 * g0 / (c30 + g0 + g0);
+  const double geo = 0.25 + 0.25 * s30 * t_up, pcam = 0.25 + 0.25 * s30 * std::exp(-10.0);
+  EXPECT_NEAR(side.area_pcam()[0], std::max(geo, pcam), 1e-6);
+  EXPECT_LT(side.area_pcam()[0], 0.2505);  // the side face still adds almost nothing
 }
 
 }  // namespace
