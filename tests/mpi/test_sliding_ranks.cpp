@@ -86,6 +86,52 @@ TEST_P(SlidingRanks, MuEffAndNodalForcesEqualOneRank) {
 
 INSTANTIATE_TEST_SUITE_P(Formulations, SlidingRanks, ::testing::Values("assumed_strain", "full"));
 
+// contact.pcam_floor: penetrated on 2 ranks: the node's penetrated projected area is a fourth
+// area component assembled over ranks with the others; the PCAM areas of every frame (and
+// mu_eff, with k = 0.3 so that the pressure enters mu) equal the 1-rank ones to 1e-10.
+TEST(PcamFloorRanks, PenetratedFloorAreasEqualOneRank) {
+  const int rank = Tpetra::getDefaultComm()->getRank();
+  grip::Json raw = sliding_scene("reduced");
+  raw["contact"]["area"] = "pcam";
+  raw["contact"]["pcam_floor"] = "penetrated";
+  raw["contact"]["friction"]["k"] = 0.3;
+  raw["output"]["fields"] = {"contact_area", "contact_status"};
+  const grip::Json scene = grip::resolve_scene(raw);
+  const std::string base = std::string(GRIP_BINARY_DIR) + "/test_tmp/pcam_floor_ranks";
+  grip::RunOptions serial;
+  serial.serial = true;
+  serial.output_dir = base + "_serial_" + std::to_string(rank);
+  const grip::RunResult one = grip::run_scene(scene, serial);
+  grip::RunOptions dist;
+  dist.output_dir = base + "_2ranks";
+  const grip::RunResult two = grip::run_scene(scene, dist);
+  EXPECT_EQ(two.ranks, 2);
+  ASSERT_EQ(one.history.size(), two.history.size());
+  const int cm = one.column("mu_eff");
+  double worst_mu = 0;
+  for (size_t r = 0; r < one.history.size(); ++r)
+    worst_mu = std::max(worst_mu, std::abs(one.history[r][cm] - two.history[r][cm]));
+  EXPECT_LE(worst_mu, 1e-10);
+  EXPECT_GT(one.final_value("mu_eff"), 0.05);  // the road drags the block
+  if (rank == 0) {
+    const grip_test::Frames f1 = grip_test::read_frames(serial.output_dir + "/fields.h5",
+                                                        {"contact_area"}),
+                            f2 = grip_test::read_frames(dist.output_dir + "/fields.h5",
+                                                        {"contact_area"});
+    ASSERT_EQ(f1.time.size(), f2.time.size());
+    double scale = 0, worst = 0;
+    for (size_t k = 0; k < f1.time.size(); ++k)
+      for (size_t i = 0; i < f1.fields[0][k].size(); ++i) {
+        scale = std::max(scale, f1.fields[0][k][i]);
+        worst = std::max(worst, std::abs(f1.fields[0][k][i] - f2.fields[0][k][i]));
+      }
+    EXPECT_GT(scale, 0.0);
+    EXPECT_LE(worst, 1e-10 * scale);
+    grip::test::record("sliding block 1 rank vs 2 ranks, PCAM with the penetrated floor",
+                       "worst PCAM area difference / largest", worst / scale, 1e-10);
+  }
+}
+
 }  // namespace
 
 namespace {
