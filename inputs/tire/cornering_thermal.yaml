@@ -7,7 +7,8 @@
 # the isothermal run (f at 293.15 K); scripts/tire_thermal runs both and reports the
 # temperature maps, the mean contact temperature against time, Fy, and the thermal model's cost
 # against the mechanics' (docs/tire.md, "Tread temperature").
-# How long it runs: see docs/tire.md, "Tread temperature".
+# How long it runs: 1269 s on one core (160 cells around, with other runs on the machine), of
+# which the thermal model 177 s; the isothermal run 1082 s.
 scene:
   title: Tire cornering at 60 km/h and 6 deg with frictional heating
   mesh:
