@@ -9,7 +9,7 @@
 // two integrations differ by their CVODE errors, each held per step to about
 // rtol |T| + atol = 1e-6 x 300 K = 3e-4 K; for this dissipative (heat) problem the global error
 // stays of the order of the local one, so the bound is 5 local tolerances, 1.5e-3 K, on every
-// temperature of every history row (measured: 4e-4 K). The mechanics is bitwise the same on
+// temperature of every history row (measured: 5.4e-4 K). The mechanics is bitwise the same on
 // 1 and 2 ranks (tests/mpi/test_ranks_match.cpp); here it sees the slightly different
 // temperatures through mu: |dmu/dT| is about 0.03 1/K here (mu falls from 0.28 to 0.16 over
 // 4.7 K), so the temperature bound allows 0.03 x 1.5e-3 = 5e-5 in mu; held to 2e-4 absolute
@@ -62,6 +62,44 @@ TEST(ThermalRanks, CoupledHistoryEqualsOneRankWithinTheCvodeTolerance) {
       one.final_value("max_surface_temperature") - one.final_value("mean_contact_temperature"),
       1.0);
   EXPECT_GT(one.final_value("mean_contact_temperature") - 293.15, 3.0);
+}
+
+// The same drum with `thermal.cvode.linear_solver: columns`, which keeps its solver on 2 ranks
+// (the column blocks are local to a rank): 2 ranks columns against the 1-rank klu run, the
+// same bounds (two CVODE integrations that differ by their errors).
+TEST(ThermalRanks, ColumnsSolverOnTwoRanksEqualsOneRankKlu) {
+  const grip::Json scene = grip::resolve_scene(grip::test::drum_scene());
+  grip::Json cols = scene;
+  cols["thermal"]["cvode"]["linear_solver"] = "columns";
+  grip::RunOptions serial;
+  serial.write_files = false;
+  serial.serial = true;
+  const grip::RunResult one = grip::run_scene(scene, serial);
+  grip::RunOptions dist;
+  dist.write_files = false;
+  const grip::RunResult two = grip::run_scene(cols, dist);
+  ASSERT_EQ(two.ranks, 2);
+  EXPECT_EQ(two.thermal.at("linear_solver").get<std::string>(), "columns");
+  ASSERT_EQ(one.history.size(), two.history.size());
+  double worst_T = 0, worst_mu = 0;
+  for (const char* col : {"mean_contact_temperature", "max_surface_temperature"}) {
+    const int c = one.column(col);
+    for (size_t r = 0; r < one.history.size(); ++r)
+      worst_T = std::max(worst_T, std::abs(one.history[r][c] - two.history[r][c]));
+  }
+  const int m = one.column("mu_eff");
+  for (size_t r = 0; r < one.history.size(); ++r)
+    worst_mu = std::max(worst_mu, std::abs(one.history[r][m] - two.history[r][m]));
+  if (Tpetra::getDefaultComm()->getRank() == 0)
+    std::printf("1 rank (klu) vs 2 ranks (columns): temperatures %.2e K, mu_eff %.2e\n", worst_T,
+                worst_mu);
+  EXPECT_LT(worst_T, 1.5e-3);
+  EXPECT_LT(worst_mu, 2e-4);
+  const char* cr = "thin block on a rotating drum, wlf_savkoor, 1 rank klu vs 2 ranks columns";
+  grip::test::record(cr, "max temperature difference", worst_T, 1.5e-3)
+      .unit("K")
+      .note("5 x rtol T");
+  grip::test::record(cr, "max mu_eff difference", worst_mu, 2e-4);
 }
 
 }  // namespace
