@@ -171,7 +171,8 @@ check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
 # statistics (the columns solver of the scene) reported; the PNGs and report.md written; a
 # window of 0 and an output directory without runs: exit 2, one line each.
 tt = os.path.join(work, "thermal")
-thermal_keys = coarse_study + [
+# the scene's ribs (4 grooves of 1 cell) need 9 cells across
+thermal_keys = [k.replace("cells_across=4", "cells_across=9") for k in coarse_study] + [
     "--set", "scene.rigid_surfaces.road.slip_angle.amplitude.times=[0.010, 0.012]",
     "--set", "scene.time.end=0.03", "--set", "scene.output.field_interval=0.03"]
 r = sh([os.path.join(repo, "scripts", "tire_thermal"), "--grip", grip, "--out", tt,
