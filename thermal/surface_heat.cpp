@@ -241,6 +241,7 @@ void SurfaceHeat::set_temperature(const double* T_node) {
   std::vector<double> y(cvode_->size(), 0.0);
   for (int n = 0; n < n_owned_; ++n)
     for (int j = 0; j < nT_; ++j) y[pos_[n] * nc_ + j] = T_node[n];
+  cvode_->invalidate_factors();
   cvode_->reinit(cvode_->time(), y.data());
   for (int n = 0; n < n_owned_; ++n) E_initial_[n] = stored_heat(n), input_[n] = 0;
   bank_stored_ = bank_initial_ = bank_input_ = bank_conv_ = bank_bulk_ = 0;
@@ -280,6 +281,7 @@ void SurfaceHeat::finish_load(double t, const std::array<double, 5>& b) {
   bank_bulk_ = b[4];
   area_changed_ = false;
   if (load_y_.empty()) load_y_.assign(cvode_->state(), cvode_->state() + cvode_->size());
+  cvode_->invalidate_factors();  // the loaded forcing enters the column blocks
   cvode_->reinit(t, load_y_.data());
   std::vector<double>().swap(load_y_);
   update_surface_temperature();
