@@ -64,17 +64,20 @@ nlohmann::json summary(const fs::path& dir) {
 
 }  // namespace
 
-void restart_matches(const std::string& file, const fs::path& dir) {
+void restart_matches(const std::string& file, const fs::path& dir,
+                     const std::string& linear_solver = "") {
   fs::remove_all(dir);
+  grip::Json sc = scene(file);
+  if (!linear_solver.empty()) sc["thermal"]["cvode"]["linear_solver"] = linear_solver;
   grip::RunOptions full;
   full.output_dir = (dir / "full").string();
-  const grip::RunResult a = grip::run_scene(scene(file), full);
+  const grip::RunResult a = grip::run_scene(sc, full);
   ASSERT_TRUE(fs::exists(dir / "full" / "checkpoint" / "checkpoint.h5"));
   fs::copy(dir / "full", dir / "from", fs::copy_options::recursive);
   grip::RunOptions re;
   re.output_dir = (dir / "re").string();
   re.restart_dir = (dir / "from").string();
-  const grip::RunResult b = grip::run_scene(scene(file), re);
+  const grip::RunResult b = grip::run_scene(sc, re);
   EXPECT_EQ(b.steps, a.steps);
   const auto la = lines(dir / "full" / "history.csv"), lb = lines(dir / "re" / "history.csv");
   ASSERT_EQ(la.size(), lb.size());
@@ -85,6 +88,8 @@ TEST(Restart, ThermalSceneContinuesBitForBit) {
   // the heated strip: CVODE restarts at every change of the forcing, so a restart from the
   // checkpointed unknowns at the last sync repeats the uninterrupted run exactly
   restart_matches("/inputs/studies/scenes/heated_strip.yaml", kDir / "thermal");
+  // the columns solver refactors its blocks after the load as after any restart
+  restart_matches("/inputs/studies/scenes/heated_strip.yaml", kDir / "thermal_columns", "columns");
 }
 
 TEST(Restart, ContinuesBitForBit) {
