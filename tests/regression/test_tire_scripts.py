@@ -15,7 +15,8 @@ sectors, 4 cells across, shortened ramps: a few seconds each):
     added mass only in the mass-scaled row and as a share of the mesh's mass; a directory that
     is not a study: exit 2, one line.
   - tire_study and tire_maps (below);
-  - tire_thermal on the coarse cornering tire with the thermal model (below).
+  - tire_thermal on the coarse cornering tire with the thermal model, tire_brush_check on the
+    coarse rigid-carcass tire (below).
 Usage: test_tire_scripts.py GRIP_EXECUTABLE WORK_DIR
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
 import json, os, re, shutil, subprocess, sys
@@ -202,5 +203,38 @@ r = sh([os.path.join(repo, "scripts", "tire_thermal"), "--report-only", "--out",
         os.path.join(work, "no_runs")])
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_thermal --report-only without runs: exit {r.returncode}, {r.stderr.strip()}")
+# scripts/tire_brush_check on the coarse rigid-carcass tire (72 cells around, so that 2-3 node
+# rows are in contact; 20 ms of rolling, then 0 and 1 deg held 10 ms each): exit 0; a positive FE and brush cornering stiffness, the spread-only brush
+# stiffness below the full one (a is one node spacing shorter); a 1-deg hold with FE/brush
+# finite; --json written; a run that is not a tire: exit 2, one line.
+rc = os.path.join(work, "rigid")
+r = sh([grip, "run", os.path.join(repo, "inputs/tire/cornering_rigid_carcass.yaml"),
+        *[k.replace("cells_across=4", "cells_across=9").replace("cells_around=24", "cells_around=72")
+          for k in coarse],
+        "--set", "scene.rigid_bodies.rim.amplitude.start=0.002",
+        "--set", "scene.rigid_bodies.rim.amplitude.end=0.012",
+        "--set", "scene.rigid_surfaces.road.slip_angle.amplitude.times=[0.02, 0.022, 0.03, 0.032]",
+        "--set", "scene.rigid_surfaces.road.slip_angle.amplitude.values=[0, 0, 0, 1]",
+        "--set", "scene.time.end=0.04", "--set", "scene.output.field_interval=0.005", "-o", rc])
+check(r.returncode == 0, f"coarse rigid-carcass tire: exit {r.returncode} {r.stderr[-200:]}")
+bc = os.path.join(repo, "scripts", "tire_brush_check")
+r = sh([bc, rc, "--angles", "0,1", "--hold", "0.01", "--window", "0.005", "--warmup", "0.02",
+        "--json", "brush.json"])
+check(r.returncode == 0, f"tire_brush_check: exit {r.returncode} {r.stderr[-200:]}")
+try:
+    j = json.load(open(os.path.join(elsewhere, "brush.json")))
+    cb, cs, cf = (j["cornering_stiffness_brush_N_per_deg"],
+                  j["cornering_stiffness_brush_spread_only_N_per_deg"],
+                  j["cornering_stiffness_fe_N_per_deg"])
+    check(cb > 0 and cf > 0, f"cornering stiffness brush {cb:.0f}, FE {cf:.0f} N/deg > 0")
+    check(0 < cs < cb, f"spread-only brush stiffness {cs:.0f} < {cb:.0f} N/deg")
+    h1 = [h for h in j["holds"] if h["angle"] == 1]
+    check(len(h1) == 1 and h1[0]["ratio"] == h1[0]["ratio"] and h1[0]["ratio"] > 0,
+          f"FE/brush at 1 deg {h1[0]['ratio'] if h1 else 'missing'}")
+except (KeyError, ValueError, FileNotFoundError) as e:
+    check(False, f"tire_brush_check json parsed: {e}")
+r = sh([bc, plain])
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
+      f"tire_brush_check on a run that is not a tire: exit {r.returncode}, {r.stderr.strip()}")
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)
