@@ -232,7 +232,6 @@ CvodeStats CvodeIntegrator::current_stats() const {
   CVodeGetNumJtimesEvals(cvode_, &s.jtimes_evals);
   CVodeGetLastOrder(cvode_, &s.last_order);
   CVodeGetLastStep(cvode_, &s.last_step);
-
   if (s.steps > 0 && CVodeGetEstLocalErrors(cvode_, ele_) == CV_SUCCESS &&
       CVodeGetErrWeights(cvode_, ewt_) == CV_SUCCESS)
     s.est_local_error = N_VWrmsNorm(ele_, ewt_);

@@ -41,6 +41,8 @@ def sh(cmd):
 
 coarse = ["--set", "scene.mesh.tire.cells_around=24", "--set", "scene.mesh.tire.cells_across=4",
           "--set", "scene.mesh.tire.cells_depth=1", "--set", "scene.mesh.tire.cells_sidewall=2"]
+# the ribs scenes (4 grooves of 1 cell) need 9 cells across
+coarse_ribs = [k.replace("cells_across=4", "cells_across=9") for k in coarse]
 static = os.path.join(work, "static")
 r = sh([grip, "run", os.path.join(repo, "inputs/tire/static_smooth.yaml"), *coarse,
         "--set", "scene.loads.inflation.amplitude.end=0.005",
@@ -94,10 +96,10 @@ except (KeyError, ValueError) as e:
 # history's dissipation in the window within 1 % (measured 2e-5); a bad pattern: exit 2.
 st = os.path.join(work, "study")
 study = os.path.join(repo, "scripts", "tire_study")
-coarse_study = [a for k in coarse[1::2] for a in ("--set", k)] + [
-    "--set", "scene.loads.inflation.amplitude.end=0.002",
-    "--set", "scene.rigid_bodies.rim.amplitude.start=0.002",
-    "--set", "scene.rigid_bodies.rim.amplitude.end=0.012"]
+coarse_ramps = ["--set", "scene.loads.inflation.amplitude.end=0.002",
+                "--set", "scene.rigid_bodies.rim.amplitude.start=0.002",
+                "--set", "scene.rigid_bodies.rim.amplitude.end=0.012"]
+coarse_study = coarse + coarse_ramps
 r = sh([study, "--patterns", "smooth", "--areas", "pcam", "--angles", "0,2", "--slips", "0,5",
         "--warmup", "0.02", "--hold", "0.006", "--window", "0.003", "--ramp", "0.001",
         "--settle", "0.003", "--maps", "--grip", grip, "--out", st, *coarse_study])
@@ -172,8 +174,7 @@ check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
 # statistics (the columns solver of the scene) reported; the PNGs and report.md written; a
 # window of 0 and an output directory without runs: exit 2, one line each.
 tt = os.path.join(work, "thermal")
-# the scene's ribs (4 grooves of 1 cell) need 9 cells across
-thermal_keys = [k.replace("cells_across=4", "cells_across=9") for k in coarse_study] + [
+thermal_keys = coarse_ribs + coarse_ramps + [
     "--set", "scene.rigid_surfaces.road.slip_angle.amplitude.times=[0.010, 0.012]",
     "--set", "scene.time.end=0.03", "--set", "scene.output.field_interval=0.03"]
 r = sh([os.path.join(repo, "scripts", "tire_thermal"), "--grip", grip, "--out", tt,
@@ -204,13 +205,12 @@ r = sh([os.path.join(repo, "scripts", "tire_thermal"), "--report-only", "--out",
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_thermal --report-only without runs: exit {r.returncode}, {r.stderr.strip()}")
 # scripts/tire_brush_check on the coarse rigid-carcass tire (72 cells around, so that 2-3 node
-# rows are in contact; 20 ms of rolling, then 0 and 1 deg held 10 ms each): exit 0; a positive FE and brush cornering stiffness, the spread-only brush
-# stiffness below the full one (a is one node spacing shorter); a 1-deg hold with FE/brush
+# rows are in contact; 20 ms of rolling, then 0 and 1 deg held 10 ms each): exit 0; a positive
+# FE and brush cornering stiffness, the spread-only brush stiffness below the full one (a is one node spacing shorter); a 1-deg hold with FE/brush
 # finite; --json written; a run that is not a tire: exit 2, one line.
 rc = os.path.join(work, "rigid")
 r = sh([grip, "run", os.path.join(repo, "inputs/tire/cornering_rigid_carcass.yaml"),
-        *[k.replace("cells_across=4", "cells_across=9").replace("cells_around=24", "cells_around=72")
-          for k in coarse],
+        *[k.replace("cells_around=24", "cells_around=72") for k in coarse_ribs],
         "--set", "scene.rigid_bodies.rim.amplitude.start=0.002",
         "--set", "scene.rigid_bodies.rim.amplitude.end=0.012",
         "--set", "scene.rigid_surfaces.road.slip_angle.amplitude.times=[0.02, 0.022, 0.03, 0.032]",
