@@ -85,15 +85,11 @@ CvodeIntegrator::CvodeIntegrator(MPI_Comm comm, int64_t n_local, const CvodeOpti
   if (cvode_ == nullptr) throw NumericalFailure("CvodeIntegrator: CVodeCreate failed");
   check(CVodeInit(cvode_, &CvodeIntegrator::rhs_cb, t0, y_), "CVodeInit");
   check(CVodeSetUserData(cvode_, this), "CVodeSetUserData");
-  if (!options_.vector_atol) {
-    check(CVodeSStolerances(cvode_, options_.rtol, options_.atol), "CVodeSStolerances");
-  } else {
-    if (static_cast<int64_t>(options_.atol_per_unknown.size()) != n_)
-      throw InputError("CvodeIntegrator: atol_per_unknown needs one value per unknown");
+  if (static_cast<int64_t>(options_.atol.size()) != n_)
+    throw InputError("CvodeIntegrator: atol needs one value per unknown");
+  {
     N_Vector abstol = N_VClone(y_);
-    if (n_ > 0)
-      std::copy(options_.atol_per_unknown.begin(), options_.atol_per_unknown.end(),
-                N_VGetArrayPointer(abstol));
+    if (n_ > 0) std::copy(options_.atol.begin(), options_.atol.end(), N_VGetArrayPointer(abstol));
     const int flag = CVodeSVtolerances(cvode_, options_.rtol, abstol);  // CVODE keeps a copy
     N_VDestroy(abstol);
     check(flag, "CVodeSVtolerances");

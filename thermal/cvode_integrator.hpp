@@ -57,11 +57,8 @@ class OdeSystem {
 
 struct CvodeOptions {
   double rtol = 1e-6;
-  double atol = 1e-8;
-  /// with vector_atol: per-unknown absolute tolerances of this rank's unknowns (the same
-  /// choice on every rank: CVodeSVtolerances is collective on a parallel vector)
-  bool vector_atol = false;
-  std::vector<double> atol_per_unknown;
+  /// absolute tolerance of each of this rank's unknowns (CVodeSVtolerances)
+  std::vector<double> atol;
   LinearSolver solver = LinearSolver::klu;
   long max_steps = 1000000;  ///< per advance_to call (CVODE's mxstep)
   int krylov_dim = 10;       ///< spgmr: maximum Krylov subspace dimension

@@ -153,7 +153,6 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
     for (int j = 0; j < nT_; ++j) y0[pos_[n] * nc_ + j] = s_.T0;
   CvodeOptions opt;
   opt.rtol = s_.rtol;
-  opt.atol = s_.atol;
   // The loss accumulators (J/m^2) get the tolerance of the heat that atol K stands for in the
   // node's whole column (rho c D atol), not atol J/m^2: they are integrals of the temperatures,
   // whose error they only inherit, and with atol J/m^2 on values that start at 0 they set
@@ -162,10 +161,9 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
   {
     const double column_depth = layer_ ? s_.layer_thickness : s_.depth;
     const double atol_loss = s_.atol * s_.rho * s_.c * column_depth;
-    opt.vector_atol = true;
-    opt.atol_per_unknown.assign(N, s_.atol);
+    opt.atol.assign(N, s_.atol);
     for (int n = 0; n < n_owned_; ++n)
-      for (int j = nT_; j < nc_; ++j) opt.atol_per_unknown[pos_[n] * nc_ + j] = atol_loss;
+      for (int j = nT_; j < nc_; ++j) opt.atol[pos_[n] * nc_ + j] = atol_loss;
   }
   opt.solver = solver_;
   cvode_ = std::make_unique<CvodeIntegrator>(
