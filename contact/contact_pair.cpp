@@ -104,7 +104,7 @@ ContactPair::ContactPair(std::vector<std::array<int, 4>> faces, std::vector<doub
 }
 
 double ContactPair::stable_step(double dt_e) const {
-  const double xi = prm_.damping;
+  const double xi = std::max(prm_.damping, prm_.stick_damping);
   const double red = std::sqrt(1 + xi * xi) - xi;
   double dt = dt_e;
   for (int s = 0; s < num_slave(); ++s) {
@@ -262,7 +262,10 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
     // return mapping on the elastic slip: |s_e| <= gamma, T = mu N s_e / gamma
     double trial[3] = {se[0] + ds[0], se[1] + ds[1], se[2] + ds[2]};
     const double tl = std::sqrt(trial[0] * trial[0] + trial[1] * trial[1] + trial[2] * trial[2]);
-    const double gam = gamma_[s];
+    // the stick spring mu N / gam is kept below the normal penalty k_s (the elastic slip at the
+    // bound grows past gamma where mu times the penetration exceeds it), so that the stable
+    // step of the normal penalty covers it
+    const double gam = k_[s] > 0 ? std::max(gamma_[s], mu * N / k_[s]) : gamma_[s];
     double slip = 0;
     if (tl > gam) {
       for (int k = 0; k < 3; ++k) trial[k] *= gam / tl;
@@ -271,17 +274,35 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
     } else {
       status_[s] = 1;
     }
-    for (int k = 0; k < 3; ++k) se[k] = trial[k];
+    // the elastic slip's rate (the stick spring's own motion: zero while sliding at the cap)
+    double se_rate[3];
+    for (int k = 0; k < 3; ++k) {
+      se_rate[k] = dt_prev > 0 ? (trial[k] - se[k]) / dt_prev : 0.0;
+      se[k] = trial[k];
+    }
     const double kt = mu * N / gam;
+    // stick damping (Abaqus/Explicit's tangential contact damping on the elastic slip rate):
+    // c_t = 2 xi_t sqrt(k_t m), the total tangential force kept within mu N
+    const double ct = prm_.stick_damping > 0 ? 2.0 * prm_.stick_damping * std::sqrt(kt * m_[s]) : 0;
+    double fel[3], ftot[3];
+    for (int k = 0; k < 3; ++k) {
+      fel[k] = -kt * se[k];
+      ftot[k] = fel[k] - ct * se_rate[k];
+    }
+    if (ct > 0) {
+      const double fl = std::sqrt(ftot[0] * ftot[0] + ftot[1] * ftot[1] + ftot[2] * ftot[2]);
+      if (fl > mu * N && fl > 0)
+        for (int k = 0; k < 3; ++k) ftot[k] *= mu * N / fl;
+      for (int k = 0; k < 3; ++k) tot.damping_power -= (ftot[k] - fel[k]) * se_rate[k];
+    }
     double fc[3], work = 0;
     double* fto = &ft_[3 * size_t(s)];
     for (int k = 0; k < 3; ++k) {
-      const double ft = -kt * se[k];
-      // work of the relative slip against the tangential force, trapezoidal in the force
-      work -= 0.5 * (fto[k] + ft) * ds[k];
-      fto[k] = ft;
-      fc[k] = N * n[k] + ft;
-      tot.friction_force[k] += ft;
+      // work of the relative slip against the elastic tangential force, trapezoidal in the force
+      work -= 0.5 * (fto[k] + fel[k]) * ds[k];
+      fto[k] = fel[k];
+      fc[k] = N * n[k] + ftot[k];
+      tot.friction_force[k] += ftot[k];
       f[3 * i + k] += fc[k];
     }
     // The stick stiffness mu N / gamma follows N, so the elastic-stick energy is not a

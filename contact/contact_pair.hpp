@@ -28,6 +28,9 @@ struct ContactParams {
   /// pcam_gap times the node's characteristic face length (docs/theory.md, "PCAM share")
   double pcam_gap = 0.25;
   double elastic_slip = 0.005;  ///< fraction of the characteristic face length
+  /// stick damping: fraction of critical of the stick spring k_t = mu N / gamma, on the rate
+  /// of the elastic slip (so it does not resist sliding at the cap)
+  double stick_damping = 0.03;
   /// A_min as a fraction of the node's nodal area: below w(1/4) = 3e-7 of alpha = 20 it only
   /// acts where the projected area vanishes (a node whose faces are all normal to the road)
   double area_floor = 1e-6;

@@ -115,6 +115,7 @@ ContactSetup build_contact(const Json& scene, const Json& c, const std::string& 
   prm.pcam_penetrated_floor = c.at("pcam_floor").get<std::string>() == "penetrated";
   const Json& fr = c.at("friction");
   prm.elastic_slip = fr.at("elastic_slip");
+  prm.stick_damping = fr.at("stick_damping");
   FrictionLaw& law = prm.law;
   law.mu0 = fr.at("mu0");
   law.p_ref = fr.at("p_ref");

@@ -64,7 +64,8 @@ try:
     check(0 < area <= area_n, f"PCAM area {area} <= nodal area {area_n}")
     check(abs(fn / 3871 - 1) < 0.3, f"normal force {fn} N within 30 % of 3871 N")
     j = json.load(open(os.path.join(elsewhere, "fp.json")))
-    check(abs(j["width"] - width) <= 1e-6 * width, "--json writes the printed figures")
+    # the printed figures have 6 significant digits (%g): within half a unit of the 6th
+    check(abs(j["width"] - width) <= 1e-5 * width, "--json writes the printed figures")
 except (KeyError, ValueError, FileNotFoundError) as e:
     check(False, f"tire_footprint output parsed: {e}")
 r = sh([fp, elsewhere])
