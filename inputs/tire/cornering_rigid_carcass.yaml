@@ -5,7 +5,9 @@
 # nodes only). The slip angle steps through 0, 1, 2, 4, 6, 8, 10, 15 deg (60 ms holds), the spin
 # is free. scripts/tire_brush_check compares Fy(alpha) with the brush model of the same
 # footprint half-length, tread shear stiffness and friction (docs/tire.md, "The tread alone").
-# How long it runs: 1183 s on one core at 120 cells around (--set scene.mesh.tire.cells_around=120),
+# The tread is `assumed_strain`: with `reduced` (Flanagan-Belytschko at 0.03) the footprint's
+# lateral stiffness is 31 % softer (docs/tire.md, "The tread's static lateral stiffness").
+# How long it runs: 1037 s on one core at 120 cells around (--set scene.mesh.tire.cells_around=120),
 # with other runs on the machine; about 1.5 times that at the default 160.
 scene:
   title: Tread on a rigid carcass cornering at 60 km/h (the brush model's tire)
@@ -21,7 +23,7 @@ scene:
       viscoelastic: {g: [0.10, 0.12, 0.13, 0.13, 0.10], tau: [1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]}
     carcass_rubber: {model: neo_hookean, density: 1100.0, C10: 1.6e6, bulk_modulus: 160.0e6}
   parts:
-    tread: {elements: tread, material: tread_rubber, formulation: reduced}
+    tread: {elements: tread, material: tread_rubber, formulation: assumed_strain}
     carcass: {elements: carcass, material: carcass_rubber, formulation: reduced}
   rigid_bodies:
     rim:

@@ -5,7 +5,8 @@
 # 70 ms) and held to 120 ms. The rim's lateral reaction (reaction_rim_y) over the shift gives the
 # footprint's lateral stiffness K_y, which the brush model puts at 2 a c_p (docs/tire.md,
 # "The tread's static lateral stiffness"). Mass-proportional damping 300 1/s settles the load.
-# How long it runs: 54 s on one core at 120 cells around (--set scene.mesh.tire.cells_around=120).
+# The tread is `assumed_strain` (with `reduced` the footprint is 31 % softer: docs/tire.md).
+# How long it runs: 112 s on one core at 120 cells around (--set scene.mesh.tire.cells_around=120).
 scene:
   title: Tread on a rigid carcass shifted sideways by 0.5 mm (lateral stiffness)
   mesh:
@@ -19,7 +20,7 @@ scene:
       bulk_modulus: 80.0e6
     carcass_rubber: {model: neo_hookean, density: 1100.0, C10: 1.6e6, bulk_modulus: 160.0e6}
   parts:
-    tread: {elements: tread, material: tread_rubber, formulation: reduced}
+    tread: {elements: tread, material: tread_rubber, formulation: assumed_strain}
     carcass: {elements: carcass, material: carcass_rubber, formulation: reduced}
   rigid_bodies:
     rim:

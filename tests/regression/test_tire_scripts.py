@@ -19,7 +19,7 @@ sectors, 4 cells across, shortened ramps: a few seconds each):
     coarse rigid-carcass tire (below).
 Usage: test_tire_scripts.py GRIP_EXECUTABLE WORK_DIR
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
-import json, os, re, shutil, subprocess, sys
+import json, math, os, re, shutil, subprocess, sys
 
 grip, work = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -234,6 +234,26 @@ try:
           f"FE/brush at 1 deg {h1[0]['ratio'] if h1 else 'missing'}")
 except (KeyError, ValueError, FileNotFoundError) as e:
     check(False, f"tire_brush_check json parsed: {e}")
+# with a lateral stiffness: a_K = K (G'/G0) / (2 c_p) and C = 2 c_p a_K^2 from the json's own
+# G', c_p (G0 = 2 C10 of the scene's tread rubber, 0.8 MPa); a bad stiffness: exit 2, one line
+r = sh([bc, rc, "--angles", "0,1", "--hold", "0.01", "--window", "0.005", "--warmup", "0.02",
+        "--lateral-stiffness", "5e5", "--json", "brush_k.json"])
+check(r.returncode == 0, f"tire_brush_check --lateral-stiffness: exit {r.returncode} {r.stderr[-200:]}")
+try:
+    j = json.load(open(os.path.join(elsewhere, "brush_k.json")))
+    aK = 5e5 * j["storage_modulus"] / 1.6e6 / (2 * j["c_p"])
+    CK = 2 * j["c_p"] * aK ** 2 * math.pi / 180
+    check(abs(j["footprint_half_length_from_lateral_stiffness"] / aK - 1) < 1e-9 and
+          abs(j["cornering_stiffness_brush_from_lateral_stiffness_N_per_deg"] / CK - 1) < 1e-9,
+          f"a from K {aK * 1e3:.2f} mm, brush {CK:.0f} N/deg")
+    h1 = [h for h in j["holds"] if h["angle"] == 1]
+    check(len(h1) == 1 and abs(h1[0]["ratio_K"] * h1[0]["Fy_brush_K"] / h1[0]["Fy_fe"] - 1) < 1e-9,
+          "FE/brush with a from K at 1 deg")
+except (KeyError, ValueError, FileNotFoundError) as e:
+    check(False, f"tire_brush_check --lateral-stiffness json parsed: {e}")
+r = sh([bc, rc, "--angles", "0,1", "--lateral-stiffness", "-1"])
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
+      f"tire_brush_check --lateral-stiffness -1: exit {r.returncode}, {r.stderr.strip()}")
 r = sh([bc, plain])
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_brush_check on a run that is not a tire: exit {r.returncode}, {r.stderr.strip()}")
