@@ -291,7 +291,7 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
     }
     if (ct > 0) {
       const double fl = std::sqrt(ftot[0] * ftot[0] + ftot[1] * ftot[1] + ftot[2] * ftot[2]);
-      if (fl > mu * N && fl > 0)
+      if (fl > mu * N)
         for (int k = 0; k < 3; ++k) ftot[k] *= mu * N / fl;
       for (int k = 0; k < 3; ++k) tot.damping_power -= (ftot[k] - fel[k]) * se_rate[k];
     }

@@ -423,13 +423,15 @@ SchemaNode friction_schema() {
                   0.005)
             .positive());
   f.add("stick_damping",
-        real_node("(grip) Viscous damping of the elastic stick, as a fraction of critical of "
-                  "the stick spring mu N / (elastic slip tolerance) with the node's mass, on the "
-                  "rate of the elastic slip only (not on sliding), the tangential force staying "
-                  "within mu N (Abaqus/Explicit's tangential contact damping; 0.03 is its "
-                  "default for penalty contact). It damps the chatter of sticking nodes whose "
-                  "normal force oscillates (docs/theory.md, \"Stick damping\").",
-                  0.03)
+        real_node(
+            "(grip) Viscous damping of the elastic stick, as a fraction of critical of "
+            "the stick spring mu N / (elastic slip tolerance), at most the normal penalty, with "
+            "the node's mass, on the "
+            "rate of the elastic slip only (not on sliding), the tangential force staying "
+            "within mu N (Abaqus/Explicit's tangential contact damping; 0.03 is its "
+            "default for penalty contact). It damps the chatter of sticking nodes whose "
+            "normal force oscillates (docs/theory.md, \"Stick damping\").",
+            0.03)
             .range(0.0, 1.0));
   SchemaNode rt = map_node(
       "f(slip_rate, T): `none` (1), `savkoor`, `wlf_savkoor` (Savkoor with the WLF shift "

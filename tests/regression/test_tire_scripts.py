@@ -72,11 +72,12 @@ r = sh([fp, elsewhere])
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_footprint on a directory without fields.h5: exit {r.returncode}, {r.stderr.strip()}")
 
+# the load ramps of the short coarse runs: the rim's load over 2-12 ms (after inflation)
+rim_ramp = ["--set", "scene.rigid_bodies.rim.amplitude.start=0.002",
+            "--set", "scene.rigid_bodies.rim.amplitude.end=0.012"]
+coarse_ramps = ["--set", "scene.loads.inflation.amplitude.end=0.002", *rim_ramp]
 roll = os.path.join(work, "roll")
-r = sh([grip, "run", os.path.join(repo, "inputs/tire/free_rolling.yaml"), *coarse,
-        "--set", "scene.loads.inflation.amplitude.end=0.002",
-        "--set", "scene.rigid_bodies.rim.amplitude.start=0.002",
-        "--set", "scene.rigid_bodies.rim.amplitude.end=0.012",
+r = sh([grip, "run", os.path.join(repo, "inputs/tire/free_rolling.yaml"), *coarse, *coarse_ramps,
         "--set", "scene.time.end=0.04", "--set", "scene.output.field_interval=1.0", "-o", roll])
 check(r.returncode == 0, f"coarse rolling tire: exit {r.returncode} {r.stderr[-200:]}")
 rep = os.path.join(repo, "scripts", "tire_rolling_report")
@@ -97,9 +98,6 @@ except (KeyError, ValueError) as e:
 # history's dissipation in the window within 1 % (measured 2e-5); a bad pattern: exit 2.
 st = os.path.join(work, "study")
 study = os.path.join(repo, "scripts", "tire_study")
-coarse_ramps = ["--set", "scene.loads.inflation.amplitude.end=0.002",
-                "--set", "scene.rigid_bodies.rim.amplitude.start=0.002",
-                "--set", "scene.rigid_bodies.rim.amplitude.end=0.012"]
 coarse_study = coarse + coarse_ramps
 r = sh([study, "--patterns", "smooth", "--areas", "pcam", "--angles", "0,2", "--slips", "0,5",
         "--warmup", "0.02", "--hold", "0.006", "--window", "0.003", "--ramp", "0.001",
@@ -211,9 +209,7 @@ check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
 # finite; --json written; a run that is not a tire: exit 2, one line.
 rc = os.path.join(work, "rigid")
 r = sh([grip, "run", os.path.join(repo, "inputs/tire/cornering_rigid_carcass.yaml"),
-        *[k.replace("cells_around=24", "cells_around=72") for k in coarse_ribs],
-        "--set", "scene.rigid_bodies.rim.amplitude.start=0.002",
-        "--set", "scene.rigid_bodies.rim.amplitude.end=0.012",
+        *[k.replace("cells_around=24", "cells_around=72") for k in coarse_ribs], *rim_ramp,
         "--set", "scene.rigid_surfaces.road.slip_angle.amplitude.times=[0.02, 0.022, 0.03, 0.032]",
         "--set", "scene.rigid_surfaces.road.slip_angle.amplitude.values=[0, 0, 0, 1]",
         "--set", "scene.time.end=0.04", "--set", "scene.output.field_interval=0.005", "-o", rc])
