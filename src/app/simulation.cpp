@@ -178,6 +178,7 @@ TireParams tire_params(const Json& m) {
   p.cells_base = t.at("cells_base");
   p.cells_carcass = t.at("cells_carcass");
   p.cells_sidewall = t.at("cells_sidewall");
+  p.cells_apex = t.at("cells_apex");
   const Json& pt = m.at("pattern");
   const std::string type = pt.at("type");
   p.pattern.type = type == "ribs"     ? TirePattern::Type::Ribs

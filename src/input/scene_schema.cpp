@@ -77,6 +77,14 @@ SchemaNode tire_schema() {
                              .range(2, 1000));
   t.add("cells_sidewall",
         int_node("Cells along each sidewall, from the tread edge to the bead.", 3).range(2, 10000));
+  t.add("cells_apex",
+        int_node("Carcass cells along each sidewall, counted from the bead, in the element set "
+                 "`bead_apex` (the bead region: the hard apex filler, the ply turn-up and the "
+                 "chafer of a real tire's lower sidewall, to be given a material of its own); "
+                 "the other carcass cells form `carcass_body`, and `carcass` keeps all. 0: "
+                 "neither set. At most cells_sidewall - 1.",
+                 0)
+            .range(0, 10000));
   return t;
 }
 

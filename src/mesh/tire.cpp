@@ -141,6 +141,9 @@ void check_cells(const TireParams& p) {
   at_least("cells_base", p.cells_base, 1);
   at_least("cells_carcass", p.cells_carcass, 2);
   at_least("cells_sidewall", p.cells_sidewall, 2);
+  if (p.cells_apex < 0 || p.cells_apex >= p.cells_sidewall)
+    throw InputError(fmt::format("{}: must lie in [0, cells_sidewall - 1] = [0, {}] (got {})",
+                                 key("cells_apex"), p.cells_sidewall - 1, p.cells_apex));
 }
 
 // Widths of the N + 1 ribs between N circumferential grooves of g cells in n cells: equal,
@@ -318,6 +321,7 @@ Mesh make_tire(const TireParams& p) {
   };
   auto& tread = m.element_sets["tread"];
   auto& carcass = m.element_sets["carcass"];
+  std::vector<int> apex, body;  // with cells_apex > 0: the bead region and the rest
   auto& base = m.element_sets["tread_base"];
   auto& pattern = m.element_sets["tread_pattern"];
   for (int j = 0; j < N; ++j) {
@@ -326,6 +330,7 @@ Mesh make_tire(const TireParams& p) {
         const int e = m.num_elements();
         m.hex.push_back(hex_of(s.carcass[size_t(q) * nt + k], j));
         carcass.push_back(e);
+        (q < p.cells_apex || q >= M - p.cells_apex ? apex : body).push_back(e);
         if (k == 0) add_face("inner", e, 0);
         if (k == nt / 2 - 1) add_face("ply", e, 1);
         if (k == nt - 1) add_face(q >= ns && q < ns + n ? "belt" : "sidewall", e, 1);
@@ -352,6 +357,10 @@ Mesh make_tire(const TireParams& p) {
         if (i == 0) add_face("tread_surface", e, 5);
         if (i == n - 1) add_face("tread_surface", e, 3);
       }
+  }
+  if (p.cells_apex > 0) {
+    m.element_sets["bead_apex"] = std::move(apex);
+    m.element_sets["carcass_body"] = std::move(body);
   }
   // drop the nodes no element uses (inside wide grooves), keeping the order of the others
   std::vector<int> renum(size_t(N) * n2, -1);

@@ -39,6 +39,7 @@ struct TireParams {
   int cells_base = 1;      ///< through the tread base
   int cells_carcass = 2;   ///< through the carcass thickness (>= 2: `ply` is inside)
   int cells_sidewall = 3;  ///< along each sidewall, tread edge to bead
+  int cells_apex = 0;      ///< carcass cells from each bead in `bead_apex` (0: no such set)
   TirePattern pattern;
 };
 
@@ -62,7 +63,8 @@ TireSection tire_section(const TireParams& p);
 /// Throws InputError naming the scene.mesh.pattern key that cannot be honoured.
 std::vector<char> tire_pattern_removed(const TireParams& p);
 
-/// The revolved mesh: element sets tread, carcass, tread_base, tread_pattern; surfaces
+/// The revolved mesh: element sets tread, carcass, tread_base, tread_pattern (and with
+/// cells_apex > 0 bead_apex, carcass_body partitioning carcass); surfaces
 /// tread_surface, sidewall, inner, belt, ply, bead, and their node sets (docs/tire.md).
 Mesh make_tire(const TireParams& p);
 

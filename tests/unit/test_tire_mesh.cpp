@@ -504,6 +504,53 @@ void expect_input_error(const TireParams& p, const std::string& prefix) {
   }
 }
 
+// Requirement: with cells_apex = n the element sets bead_apex and carcass_body partition
+// carcass; bead_apex is the n cells (by the carcass's cell rows through its thickness, every
+// sector) next to each bead, so it has 2 n cells_carcass cells per sector and holds every
+// element with a node on the bead; with one cell it lies below the widest point (the lower
+// sidewall has at least one cell); without cells_apex neither set exists.
+TEST(TireMesh, BeadApexSetsPartitionTheCarcass) {
+  TireParams p = coarse(16);
+  EXPECT_EQ(grip::make_tire(p).element_sets.count("bead_apex"), 0u);
+  EXPECT_EQ(grip::make_tire(p).element_sets.count("carcass_body"), 0u);
+  for (int n : {1, 2}) {
+    p.cells_apex = n;
+    const Mesh m = grip::make_tire(p);
+    const auto &apex = m.element_sets.at("bead_apex"), &body = m.element_sets.at("carcass_body");
+    const auto& carcass = m.element_sets.at("carcass");
+    EXPECT_EQ(apex.size(), size_t(2 * n * p.cells_carcass * p.cells_around));
+    EXPECT_EQ(apex.size() + body.size(), carcass.size());
+    std::vector<int> both(apex.begin(), apex.end());
+    both.insert(both.end(), body.begin(), body.end());
+    std::sort(both.begin(), both.end());
+    std::vector<int> all(carcass.begin(), carcass.end());
+    std::sort(all.begin(), all.end());
+    EXPECT_EQ(both, all);  // each carcass element in exactly one of the two
+    std::vector<char> on_bead(m.num_nodes(), 0), in_apex(m.num_elements(), 0);
+    for (int v : m.node_sets.at("bead")) on_bead[v] = 1;
+    for (int e : apex) in_apex[e] = 1;
+    const double r_bead = 0.5 * p.rim_diameter;
+    double r_max = 0;
+    for (int e : carcass) {
+      bool touches = false;
+      for (int v : m.hex[e]) touches = touches || on_bead[v];
+      if (touches) EXPECT_TRUE(in_apex[e]) << "element " << e << " on the bead";
+      if (in_apex[e])
+        for (int v : m.hex[e]) {
+          const V3 x = node(m, v);
+          r_max = std::max(r_max, std::hypot(x[0] - p.center[0], x[2] - p.center[2]));
+        }
+    }
+    // one cell lies in the lower sidewall (widest point to bead: at least one cell)
+    const double r_widest =
+        r_bead + p.widest_height * (grip::tire_section(p).crown_radius - r_bead);
+    EXPECT_GT(r_max, r_bead + 0.005);
+    if (n == 1) EXPECT_LT(r_max, r_widest + 0.5 * p.carcass_thickness);
+  }
+  p.cells_apex = p.cells_sidewall;  // the whole sidewall: not a bead region
+  expect_input_error(p, "scene.mesh.tire.cells_apex: must lie in [0, cells_sidewall - 1] = [0, 2]");
+}
+
 TEST(TireMesh, InputErrorsNameTheKey) {
   TireParams p;
   p.pattern.type = TirePattern::Type::Blocks;
