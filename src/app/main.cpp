@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   auto* run = app.add_subcommand("run", "Run a scene");
   run->add_option("FILE", file, "Scene file (YAML)")->required();
-  run->add_option("--set", sets, "Override a key: --set scene.mesh.cells=[16,16,8]");
+  run->add_option("--set", sets,
+                  "Override a key: --set scene.mesh.cells=[16,16,8] (a map: --set scene.a={k: v})");
   run->add_option("-o,--output", output, "Output directory (overrides scene.output.directory)");
   std::string restart;
   run->add_option(

@@ -18,6 +18,10 @@ Json read_scene_file(const std::string& path);
 /// The same for any top-level key (`study` files): the tree under `top`.
 Json read_yaml_tree(const std::string& path, const std::string& top);
 
+/// A YAML flow map (`{C10: 5.0e6, model: neo_hookean}`, the value of a --set) as a tree, its
+/// scalars typed as in a scene file; `where` names it in errors.
+Json parse_yaml_map(const std::string& text, const std::string& where);
+
 /// Applies one `--set KEY=VALUE` override. KEY is a dotted path starting at `scene`; VALUE is a
 /// YAML-like scalar (number, true/false, string) or a one-line list `[a, b, c]`.
 void apply_override(Json& scene, const std::string& assignment);

@@ -340,6 +340,19 @@ Json read_yaml_tree(const std::string& path, const std::string& top) {
   return out.is_null() ? Json::object() : out;
 }
 
+Json parse_yaml_map(const std::string& text, const std::string& where) {
+  YAML::Node n;
+  try {
+    n = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("malformed map '{}': {}", text, e.msg));
+  }
+  if (!n.IsMap())
+    throw InputError(fmt::format("malformed map '{}': expected {{key: value, ...}}", text));
+  Converter c(where, text);
+  return c.node(n, where, 1);
+}
+
 Json read_scene_file(const std::string& path) {
   return read_yaml_tree(path, "scene");
 }

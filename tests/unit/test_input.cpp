@@ -438,6 +438,30 @@ TEST(Override, ParsesNumbersStringsBooleansAndLists) {
   EXPECT_EQ(grip::parse_value("\"x y\""), "x y");
 }
 
+// Requirement: a value in braces is a YAML flow map, typed as in a scene file (integers,
+// reals, strings, nested lists), and replaces the whole map at its key; a malformed map is an
+// InputError naming the --set key.
+TEST(Override, ParsesFlowMaps) {
+  Json s = Json::object();
+  grip::apply_override(s, "scene.materials.apex={model: neo_hookean, density: 1200, C10: 5.0e6}");
+  const Json& m = s.at("materials").at("apex");
+  EXPECT_EQ(m.at("model"), "neo_hookean");
+  EXPECT_TRUE(m.at("density").is_number_integer());
+  EXPECT_EQ(m.at("density"), 1200);
+  EXPECT_TRUE(m.at("C10").is_number_float());
+  EXPECT_EQ(m.at("C10").get<double>(), 5.0e6);
+  grip::apply_override(s, "scene.materials.apex={model: mooney_rivlin, cells: [1, 2]}");
+  EXPECT_EQ(s.at("materials").at("apex").size(), 2u);  // replaced, not merged
+  EXPECT_EQ(s.at("materials").at("apex").at("cells"), Json::array({1, 2}));
+  try {
+    grip::apply_override(s, "scene.parts.apex={elements: bead_apex");
+    ADD_FAILURE() << "no error";
+  } catch (const grip::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--set scene.parts.apex: malformed map", 0), 0u)
+        << e.what();
+  }
+}
+
 TEST(Override, ReplacesAValueOfTheFile) {
   Json s = grip::read_scene_file(example_path());
   grip::apply_override(s, "scene.time.end=0.0005");
