@@ -38,7 +38,7 @@ Json parse_scalar(const std::string& raw) {
 
 Json parse_value(const std::string& text) {
   const std::string t = trim(text);
-  if (!t.empty() && t.front() == '{') return parse_yaml_map(t, "--set");
+  if (!t.empty() && t.front() == '{') return parse_yaml_map(t, "the map");
   if (!t.empty() && t.front() == '[') {
     if (t.back() != ']') throw InputError(fmt::format("malformed list '{}': missing ']'", t));
     Json list = Json::array();

@@ -23,7 +23,8 @@ Json read_yaml_tree(const std::string& path, const std::string& top);
 Json parse_yaml_map(const std::string& text, const std::string& where);
 
 /// Applies one `--set KEY=VALUE` override. KEY is a dotted path starting at `scene`; VALUE is a
-/// YAML-like scalar (number, true/false, string) or a one-line list `[a, b, c]`.
+/// YAML-like scalar (number, true/false, string), a one-line list `[a, b, c]` or a YAML flow
+/// map `{k: v, ...}`, which replaces the map at KEY.
 void apply_override(Json& scene, const std::string& assignment);
 
 /// Parses a --set value: a scalar (number, true/false, string; quotes keep a number a string) or

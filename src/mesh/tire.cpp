@@ -330,7 +330,8 @@ Mesh make_tire(const TireParams& p) {
         const int e = m.num_elements();
         m.hex.push_back(hex_of(s.carcass[size_t(q) * nt + k], j));
         carcass.push_back(e);
-        (q < p.cells_apex || q >= M - p.cells_apex ? apex : body).push_back(e);
+        if (p.cells_apex > 0)
+          (q < p.cells_apex || q >= M - p.cells_apex ? apex : body).push_back(e);
         if (k == 0) add_face("inner", e, 0);
         if (k == nt / 2 - 1) add_face("ply", e, 1);
         if (k == nt - 1) add_face(q >= ns && q < ns + n ? "belt" : "sidewall", e, 1);
