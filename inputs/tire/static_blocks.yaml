@@ -6,6 +6,8 @@ scene:
   title: Tire, blocks tread, inflated and loaded on a flat road
   mesh:
     generator: tire
+    # a 7.5 mm carcass; its cells next to each bead (element set bead_apex) are the apex
+    tire: {carcass_thickness: 0.0075, cells_apex: 1}
     pattern: {type: blocks, grooves: 4, groove_width: 1, pitches: 40, lateral_groove_width: 1}
   materials:
     tread_rubber:
@@ -14,10 +16,12 @@ scene:
       C10: 0.8e6
       bulk_modulus: 80.0e6
       viscoelastic: {g: [0.10, 0.12, 0.13, 0.13, 0.10], tau: [1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]}
-    carcass_rubber: {model: neo_hookean, density: 1100.0, C10: 1.6e6, bulk_modulus: 160.0e6}
+    carcass_rubber: {model: neo_hookean, density: 1100.0, C10: 1.45e6, bulk_modulus: 145.0e6}
+    apex_rubber: {model: neo_hookean, density: 1200.0, C10: 5.0e6, bulk_modulus: 500.0e6}
   parts:
-    tread: {elements: tread, material: tread_rubber, formulation: reduced}
-    carcass: {elements: carcass, material: carcass_rubber, formulation: reduced}
+    tread: {elements: tread, material: tread_rubber, formulation: assumed_strain}
+    carcass: {elements: carcass_body, material: carcass_rubber, formulation: reduced}
+    apex: {elements: bead_apex, material: apex_rubber, formulation: reduced}
   membranes:
     belts:
       surface: belt

@@ -6,10 +6,10 @@
 //
 // Requirements:
 //   - finite histories and a closed energy balance (max energy error below 1e-3; measured
-//     2.2e-5 on 1 rank);
+//     4.2e-5 on 1 rank, 8.8e-5 on 2);
 //   - the physics is there: the rim moves down by more than 5 mm; the road carries the load
 //     (mean normal force over the last 10 ms between 0.5 and 1.5 times 3871 N, a sanity bound:
-//     measured 1.18 on 1 rank, 1.26 on 2: the 12 kg wheel on its damper overshoots after the
+//     measured 1.13 on 1 rank, 1.07 on 2: the 12 kg wheel on its damper overshoots after the
 //     ramp and the coarse polygonal tire bounces facet after facet; the load itself is checked
 //     on the full tire, docs/tire.md); the cords and the tread's Prony branches work (energies and
 //     dissipation above zero); the free spin stays within 2 % of the initial 53.5 rad/s;
@@ -18,10 +18,11 @@
 //     and slip at its nodes): the same scene on 2 ranks, whose sums run in another order, ends
 //     with the instantaneous normal force a factor 2.5 away and the contact area 37 % away, so
 //     those are not compared; the quantities compared below differ between 1 and 2 ranks by
-//     0.12 % (rim displacement), 0.05 % (rim reaction), 0.05 % (spin), 0.37 % (internal
-//     energy), 0.06 % (kinetic energy), 1.3 % (viscoelastic dissipation), 1.4 % (belt
-//     energy), 6.7 % (mean normal force); in an earlier calibration of the scene 0.18, 0.24,
-//     0.45, 0.28, 0.64, 0.73, 1.8 and 3.4 %. Tolerances: about 3 times those spreads, so that a
+//     0.24 % (rim displacement), 0.51 % (rim reaction), 0.29 % (spin), 0.57 % (internal
+//     energy), 0.52 % (kinetic energy), 1.8 % (viscoelastic dissipation), 1.0 % (belt
+//     energy), 5.8 % (mean normal force); in two earlier calibrations of the scene 0.12, 0.05,
+//     0.05, 0.37, 0.06, 1.3, 1.4, 6.7 % and 0.18, 0.24, 0.45, 0.28, 0.64, 0.73, 1.8, 3.4 %.
+//     Tolerances: about 3 times the largest of those spreads, so that a
 //     change of the physics of a few % is caught and round-off is not.
 #include <gtest/gtest.h>
 
@@ -29,6 +30,7 @@
 #include <cstdio>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "app/simulation.hpp"
@@ -38,8 +40,11 @@ namespace grip::test {
 
 inline Json coarse_rolling_tire() {
   Json s = read_scene_file(std::string(GRIP_SOURCE_DIR) + "/inputs/tire/free_rolling.yaml");
-  s["mesh"]["tire"] = {
-      {"cells_around", 24}, {"cells_across", 4}, {"cells_depth", 1}, {"cells_sidewall", 2}};
+  for (const auto& [k, v] : {std::pair<const char*, int>{"cells_around", 24},
+                             {"cells_across", 4},
+                             {"cells_depth", 1},
+                             {"cells_sidewall", 2}})
+    s["mesh"]["tire"][k] = v;
   s["loads"]["inflation"]["amplitude"]["end"] = 0.002;
   s["rigid_bodies"]["rim"]["amplitude"]["start"] = 0.002;
   s["rigid_bodies"]["rim"]["amplitude"]["end"] = 0.012;
@@ -74,19 +79,19 @@ inline void check_coarse_rolling(const RunResult& r) {
   EXPECT_NEAR(r.final_value("spin_rate_rim"), 53.5, 0.02 * 53.5);
   // stored values (1 rank, this build) and relative tolerances (see the file comment)
   const std::vector<std::tuple<const char*, double, double>> ref = {
-      {"displacement_rim_z", -0.008462794162, 0.01},
-      {"reaction_rim_z", -4301.693314, 0.01},
-      {"spin_rate_rim", 52.70578803, 0.01},
-      {"internal_energy", 49.44944553, 0.02},
-      {"kinetic_energy", 2217.403109, 0.02},
-      {"viscoelastic_dissipation", 14.79790913, 0.04},
-      {"membrane_energy_belts", 11.51665425, 0.05}};
+      {"displacement_rim_z", -0.007195234773, 0.01},
+      {"reaction_rim_z", -4177.855617, 0.015},
+      {"spin_rate_rim", 52.65243956, 0.01},
+      {"internal_energy", 46.7384826, 0.02},
+      {"kinetic_energy", 2121.787385, 0.02},
+      {"viscoelastic_dissipation", 11.13266705, 0.06},
+      {"membrane_energy_belts", 12.31737665, 0.05}};
   for (const auto& [c, v, tol] : ref) {
     std::printf("    %s: %.10g (stored %.10g, %+.2e)\n", c, r.final_value(c), v,
                 r.final_value(c) / v - 1);
     EXPECT_NEAR(r.final_value(c), v, tol * std::abs(v)) << c;
   }
-  EXPECT_NEAR(Fn, 4551.0, 0.20 * 4551.0);
+  EXPECT_NEAR(Fn, 4388.5, 0.20 * 4388.5);
 }
 
 }  // namespace grip::test
