@@ -2,8 +2,8 @@
 """scripts/tire_footprint and scripts/tire_rolling_report as a user runs them, from another
 directory, on coarse versions of inputs/tire/static_smooth.yaml and free_rolling.yaml (24
 sectors, 4 cells across, shortened ramps: a few seconds each):
-  - tire_footprint: exit 0, footprint.png written, the printed footprint width at most the tread
-    width (0.18 m plus a node spacing), contact area PCAM <= nodal (the PCAM area leaves out the
+  - tire_footprint: exit 0, footprint.png written (and with --vmax and -o), the printed
+    footprint width at most the tread width (0.18 m plus a node spacing), contact area PCAM <= nodal (the PCAM area leaves out the
     side faces), the normal force within 30 % of 3871 N (the coarse tire is still settling);
     --json writes the same figures; a directory without fields.h5: exit 2, one line on stderr;
   - tire_rolling_report: exit 0, R_e = V / Omega between 0.29 and 0.33 m (the loaded radius
@@ -68,6 +68,9 @@ try:
     check(abs(j["width"] - width) <= 1e-5 * width, "--json writes the printed figures")
 except (KeyError, ValueError, FileNotFoundError) as e:
     check(False, f"tire_footprint output parsed: {e}")
+r = sh([fp, static, "--vmax", "50", "-o", "clipped.png"])
+check(r.returncode == 0 and os.path.getsize(os.path.join(elsewhere, "clipped.png")) > 1000,
+      f"tire_footprint --vmax 50 -o clipped.png: exit {r.returncode}")
 r = sh([fp, elsewhere])
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_footprint on a directory without fields.h5: exit {r.returncode}, {r.stderr.strip()}")
@@ -93,7 +96,7 @@ except (KeyError, ValueError) as e:
 # scripts/tire_study on the coarse smooth tire, short holds (20 ms free rolling, 6 ms holds at
 # 0 and 2 deg, 0 and 5 % slip) and the maps over one revolution: exit 0; the ISO 8855 signs
 # (a positive slip angle pulls the tire to -y: Fy < 0 at 2 deg; braking lowers Fx: at 5 % it
-# is more than 100 N below its value at 0 %, measured 240 N: the coarse tire is not yet steady
+# is more than 100 N below its value at 0 %, measured 127 N: the coarse tire is not yet steady
 # after 20 ms, so its Fx at 0 % is not 0; the spin 5 % below Omega0); report.md and the PNGs written; the energy maps' integral equals the
 # history's dissipation in the window within 1 % (measured 2e-5); a bad pattern: exit 2.
 st = os.path.join(work, "study")
