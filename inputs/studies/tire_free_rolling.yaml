@@ -3,7 +3,7 @@
 # spin rate at steady rolling (mean over 80-200 ms; R_e = 16.667 m/s / spin) against the finest
 # run. The same runs give the rim's deflection (displacement_rim_z, from their history.csv) and
 # the footprint (scripts/tire_footprint <output>/run_<i>): docs/tire.md, "Mesh study".
-# Run: build/grip study inputs/studies/tire_free_rolling.yaml   (about 10 min on one core)
+# Run: build/grip study inputs/studies/tire_free_rolling.yaml   (about 20 min on one core)
 study:
   title: Free-rolling tire, cells around
   scene: ../tire/free_rolling.yaml

@@ -6,7 +6,8 @@
 # scripts/tire_study instead restarts from a free-rolling run and takes Omega0 from it. The
 # braking force Fx (friction_force_x, negative: against the travel, ISO 8855) is averaged over
 # the last 30 ms of each 60 ms hold.
-# How long it runs: about 11 min on one core (0.4 s, 11,520 elements).
+# How long it runs: about 21 min on one core (0.4 s: 183,000 steps of about 6.8 ms, the cost
+# per step of inputs/tire/free_rolling.yaml; 11,520 elements).
 scene:
   title: Tire braking at 60 km/h, slip ratio 0-15 % in steps
   mesh:

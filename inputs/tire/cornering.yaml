@@ -7,7 +7,8 @@
 # positive slip angle gives a negative Fy) and the aligning moment Mz (-moment_rim_z) are
 # averaged over the last 30 ms of each hold: scripts/tire_study does that (and runs the
 # patterns, the areas and the braking curve: docs/tire.md, "Cornering and braking").
-# How long it runs: about 17 min on one core (0.58 s, 11,520 elements).
+# How long it runs: about 30 min on one core (0.58 s: 265,000 steps of about 6.8 ms, the cost
+# per step of inputs/tire/free_rolling.yaml; 11,520 elements).
 scene:
   title: Tire cornering at 60 km/h, slip angle 0-15 deg in steps
   mesh:

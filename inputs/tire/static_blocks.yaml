@@ -1,7 +1,7 @@
 # What it shows: the 225/45R17 tire (generator defaults, tread pattern `blocks`) inflated to 2.5 bar and
 # pressed onto a flat rigid road by 3871 N at the rim (force control), at rest: the static
 # deflection, footprint and contact area, and the vertical stiffness.
-# How long it runs: 2.5-5 min on one core (35,000-48,000 steps of 11,520 elements; blocks and lugs have smaller steps).
+# How long it runs: 3-4 min on one core (36,000-50,000 steps of 11,520 elements; blocks and lugs have smaller steps).
 scene:
   title: Tire, blocks tread, inflated and loaded on a flat road
   mesh:
