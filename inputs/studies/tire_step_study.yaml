@@ -7,7 +7,7 @@
 # The same runs give the rim's deflection, the rolling resistance and the hub force
 # oscillation (scripts/tire_rolling_report <output>/run_<i> --from 0.08): docs/tire.md, "Step
 # study of free rolling".
-# Run: build/grip study inputs/studies/tire_step_study.yaml   (about 31 min on one core, shared machine)
+# Run: build/grip study inputs/studies/tire_step_study.yaml   (about 47 min on one core, shared machine)
 study:
   title: Free-rolling tire, time step and mass scaling of the cords
   scene: ../tire/free_rolling.yaml

@@ -6,7 +6,7 @@
 # 3000 N s/m damper (a suspension's, near critical for the 25 Hz bounce, no force at rest). At steady state the
 # spin gives the effective rolling radius R_e = V / Omega, the rim's x reaction the rolling
 # resistance (the tread's hysteresis), and the history the hub force oscillation.
-# How long it runs: about 10 min on one core (91,000 steps of 2.19e-6 s, 11,520 elements), WALL2 on 2 ranks.
+# How long it runs: about 10 min on one core (91,000 steps of 2.19e-6 s, 11,520 elements), 5 min on 2 ranks.
 scene:
   title: Tire rolling freely at 60 km/h
   mesh:
