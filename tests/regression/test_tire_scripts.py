@@ -3,8 +3,9 @@
 directory, on coarse versions of inputs/tire/static_smooth.yaml and free_rolling.yaml (24
 sectors, 4 cells across, shortened ramps: a few seconds each):
   - tire_footprint: exit 0, footprint.png written (and with --vmax and -o), the printed
-    footprint width at most the tread width (0.18 m plus a node spacing), contact area PCAM <= nodal (the PCAM area leaves out the
-    side faces), the normal force within 30 % of 3871 N (the coarse tire is still settling);
+    footprint width at most the tread width (0.18 m plus a node spacing), contact area PCAM <=
+    nodal (the PCAM area leaves out the side faces), the normal force within 30 % of 3871 N
+    (the coarse tire is still settling); --vmax 0: exit 2;
     --json writes the same figures; a directory without fields.h5: exit 2, one line on stderr;
   - tire_rolling_report: exit 0, R_e = V / Omega between 0.29 and 0.33 m (the loaded radius
     is about 0.30 m, the free radius 0.317 m), a finite rolling resistance coefficient; a run
@@ -71,6 +72,9 @@ except (KeyError, ValueError, FileNotFoundError) as e:
 r = sh([fp, static, "--vmax", "50", "-o", "clipped.png"])
 check(r.returncode == 0 and os.path.getsize(os.path.join(elsewhere, "clipped.png")) > 1000,
       f"tire_footprint --vmax 50 -o clipped.png: exit {r.returncode}")
+r = sh([fp, static, "--vmax", "0"])
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
+      f"tire_footprint --vmax 0: exit {r.returncode}, {r.stderr.strip()}")
 r = sh([fp, elsewhere])
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_footprint on a directory without fields.h5: exit {r.returncode}, {r.stderr.strip()}")

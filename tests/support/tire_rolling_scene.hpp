@@ -30,7 +30,6 @@
 #include <cstdio>
 #include <string>
 #include <tuple>
-#include <utility>
 #include <vector>
 
 #include "app/simulation.hpp"
@@ -40,11 +39,11 @@ namespace grip::test {
 
 inline Json coarse_rolling_tire() {
   Json s = read_scene_file(std::string(GRIP_SOURCE_DIR) + "/inputs/tire/free_rolling.yaml");
-  for (const auto& [k, v] : {std::pair<const char*, int>{"cells_around", 24},
-                             {"cells_across", 4},
-                             {"cells_depth", 1},
-                             {"cells_sidewall", 2}})
-    s["mesh"]["tire"][k] = v;
+  Json& tire = s["mesh"]["tire"];  // the coarse mesh; the scene's other tire keys stay
+  tire["cells_around"] = 24;
+  tire["cells_across"] = 4;
+  tire["cells_depth"] = 1;
+  tire["cells_sidewall"] = 2;
   s["loads"]["inflation"]["amplitude"]["end"] = 0.002;
   s["rigid_bodies"]["rim"]["amplitude"]["start"] = 0.002;
   s["rigid_bodies"]["rim"]["amplitude"]["end"] = 0.012;
