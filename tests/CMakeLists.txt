@@ -67,6 +67,13 @@ add_test(NAME regression_tire_plot
                  $<TARGET_FILE:grip> ${PROJECT_BINARY_DIR}/test_tmp/tire_plot
                  ${MPIEXEC_EXECUTABLE})
 set_tests_properties(regression_tire_plot PROPERTIES LABELS regression TIMEOUT 300 PROCESSORS 2)
+# scripts/probe_spectrum on a synthetic tone (its frequency to an FFT bin) and on real probe
+# histories (1 and 2 ranks) from another directory; the refusals (exit 2).
+add_test(NAME regression_probe_spectrum
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/test_probe_spectrum.py
+                 $<TARGET_FILE:grip> ${PROJECT_BINARY_DIR}/test_tmp/probe_spectrum
+                 ${MPIEXEC_EXECUTABLE})
+set_tests_properties(regression_probe_spectrum PROPERTIES LABELS regression TIMEOUT 300 PROCESSORS 2)
 # scripts/tire_footprint and scripts/tire_rolling_report on coarse static and rolling tire runs,
 # from another directory: figures, PNG, --json, refusals (exit 2).
 add_test(NAME regression_tire_scripts
