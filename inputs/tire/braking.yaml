@@ -64,7 +64,7 @@ scene:
         amplitude:
           type: table
           times: [0.1, 0.102, 0.16, 0.162, 0.22, 0.222, 0.28, 0.282, 0.34, 0.342]
-          values: [0, 1, 1, 0.98, 0.98, 0.95, 0.95, 0.9, 0.9, 0.85]
+          values: [1, 1, 1, 0.98, 0.98, 0.95, 0.95, 0.9, 0.9, 0.85]
   initial_velocity: {type: rotation, axis: [0, 1, 0], point: [0, 0, 0.317], angular_velocity: 53.5}
   loads:
     inflation: {surface: inner, value: 2.5e5, amplitude: {type: smooth_step, start: 0.0, end: 0.01}}

@@ -267,6 +267,32 @@ std::vector<std::unique_ptr<Constraint>> build_rigid_bodies(const Json& bodies,
   return out;
 }
 
+std::vector<std::string> spin_start_warnings(const Json& bodies, const Json& iv) {
+  std::vector<std::string> out;
+  for (const auto& [name, b] : bodies.items()) {
+    const Json& sp = b.at("spin");
+    if (sp.at("type") != "prescribed") continue;
+    const std::string path = "scene.rigid_bodies." + name + ".spin";
+    const double w_p = sp.at("angular_velocity").get<double>() *
+                       amplitude_from(sp.at("amplitude"), path + ".amplitude")(0.0);
+    double w_i = 0;
+    if (iv.at("type") != "none") {
+      double a[3], ab[3];
+      unit_vector(iv.at("axis"), "scene.initial_velocity.axis", a);
+      unit_vector(b.at("axis"), "scene.rigid_bodies." + name + ".axis", ab);
+      w_i = iv.at("angular_velocity").get<double>() * dot(a, ab);
+    }
+    const double scale = std::max(std::abs(w_p), std::abs(w_i));
+    if (scale > 0 && std::abs(w_p - w_i) > 0.01 * scale)
+      out.push_back(fmt::format(
+          "{}: the prescribed spin at t = 0 is {:.6g} rad/s (angular_velocity times the "
+          "amplitude at 0) but scene.initial_velocity turns the body's nodes at {:.6g} rad/s "
+          "about its axis: the spin jumps in the first step",
+          path, w_p, w_i));
+  }
+  return out;
+}
+
 void apply_initial_velocity(const Json& iv, const LocalMesh& lm, double* v) {
   if (iv.at("type") == "none") return;
   double a[3], p[3], V[3];

@@ -87,6 +87,11 @@ std::vector<std::unique_ptr<Constraint>> build_rigid_bodies(const Json& bodies,
                                                             const Json& constraints,
                                                             const Mesh& mesh, const LocalMesh& lm);
 
+/// One line per body of scene.rigid_bodies whose prescribed spin at t = 0 differs by more than
+/// 1 % from the spin scene.initial_velocity gives its nodes (an amplitude that starts at 0
+/// under a rolling start, say): the spin would jump in the first step.
+std::vector<std::string> spin_start_warnings(const Json& bodies, const Json& iv);
+
 /// scene.initial_velocity: v = velocity + angular_velocity axis x (x0 - point) on every local
 /// node (type rotation); nothing for type none.
 void apply_initial_velocity(const Json& iv, const LocalMesh& lm, double* v);

@@ -842,7 +842,8 @@ void Simulation::fail(const std::string& what) {
 }
 
 // The warnings of the scene: keys its choices ignore (given by the caller), a run that ends
-// within a few steps, a body that is not in metres.
+// within a few steps, a prescribed spin that does not start at the initial velocity's, a body
+// that is not in metres.
 void Simulation::scene_warnings() {
   for (const auto& w : opt_.warnings) warn(w);
   const Json& tm = scene_.at("time");
@@ -853,6 +854,10 @@ void Simulation::scene_warnings() {
         fmt::format("scene.time.end = {:.4g} s is about {:.0f} step(s) of {:.3g} s: the run "
                     "ends before a wave crosses an element a few times",
                     t_end, std::ceil(t_end / dt), dt));
+  if (opt_.restart_dir.empty())  // a restart continues the checkpoint's spin
+    for (const auto& w :
+         spin_start_warnings(scene_.at("rigid_bodies"), scene_.at("initial_velocity")))
+      warn(w);
   if (body_size_ > 10.0)
     warn(
         fmt::format("scene.mesh: the body is {:.4g} m across; grip's lengths are in metres "

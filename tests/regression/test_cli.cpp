@@ -582,6 +582,50 @@ TEST(Cli, IgnoredKeysAndOddScenesWarn) {
   EXPECT_EQ(clean.err.find("warning:"), std::string::npos) << clean.err;
 }
 
+// A prescribed spin that does not start at the spin of scene.initial_velocity (a table amplitude
+// that starts at 0 under a rolling start) warns: the body's spin would jump in the first step.
+// Within 1 % it does not, nor on a restart (which continues the checkpoint's spin).
+TEST(Cli, PrescribedSpinThatJumpsAtTheStartWarns) {
+  const auto dir = test_dir("spin_warning");
+  {
+    std::ofstream s(dir / "s.yaml");
+    s << "scene:\n"
+         "  mesh: {size: [0.02, 0.02, 0.01], cells: [2, 2, 1]}\n"
+         "  material: {model: neo_hookean, C10: 0.5e6, bulk_modulus: 50.0e6}\n"
+         "  rigid_bodies:\n"
+         "    hub: {nodes: bottom, axis: [0, 0, 1], center: [0.01, 0.01, 0], fixed: [x, y, z],\n"
+         "          spin: {type: prescribed, angular_velocity: 10.0,\n"
+         "                 amplitude: {type: table, times: [0.0, 1.0e-4], values: [0.0, 1.0]}}}\n"
+         "  initial_velocity: {type: rotation, axis: [0, 0, 1], point: [0.01, 0.01, 0],\n"
+         "                     angular_velocity: 10.0}\n"
+         "  time: {end: 2.0e-4}\n"
+         "  output: {directory: out, checkpoint_interval: 1.0e-4}\n";
+  }
+  const std::string w =
+      "warning: scene.rigid_bodies.hub.spin: the prescribed spin at t = 0 is 0 rad/s "
+      "(angular_velocity times the amplitude at 0) but scene.initial_velocity turns the body's "
+      "nodes at 10 rad/s about its axis: the spin jumps in the first step\n";
+  const GripRun r = grip(dir, "run s.yaml");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find(w), std::string::npos) << r.err;
+  const GripRun same =
+      grip(dir, "check s.yaml --set scene.rigid_bodies.hub.spin.amplitude.values=[0.995,1]");
+  EXPECT_EQ(same.err.find("the spin jumps"), std::string::npos) << same.err;
+  const GripRun off = grip(dir, "check s.yaml --set scene.initial_velocity.type=none");
+  EXPECT_EQ(off.err.find("the spin jumps"), std::string::npos) << "0 against 0: " << off.err;
+  const GripRun at_rest = grip(dir,
+                               "check s.yaml --set scene.initial_velocity.type=none --set "
+                               "scene.rigid_bodies.hub.spin.amplitude.values=[1,1]");
+  EXPECT_NE(at_rest.err.find("the prescribed spin at t = 0 is 10 rad/s (angular_velocity times "
+                             "the amplitude at 0) but scene.initial_velocity turns the body's "
+                             "nodes at 0 rad/s"),
+            std::string::npos)
+      << at_rest.err;
+  const GripRun re = grip(dir, "run s.yaml --restart out -o out2 --set scene.time.end=3.0e-4");
+  EXPECT_EQ(re.rc, 0) << re.err;
+  EXPECT_EQ(re.err.find("the spin jumps"), std::string::npos) << re.err;
+}
+
 // An output directory that cannot be made is bad input: exit 2 and one line, before any run.
 TEST(Cli, BadOutputDirectoryExits2) {
   const auto dir = test_dir("bad_output");
