@@ -102,7 +102,7 @@ except (KeyError, ValueError) as e:
 # (a positive slip angle pulls the tire to -y: Fy < 0 at 2 deg; braking lowers Fx: at 5 % it
 # is more than 100 N below its value at 0 %, measured 127 N: the coarse tire is not yet steady
 # after 20 ms, so its Fx at 0 % is not 0; the spin 5 % below Omega0); report.md and the PNGs written; the energy maps' integral equals the
-# history's dissipation in the window within 1 % (measured 2e-5); a bad pattern: exit 2.
+# history's dissipation in the window within 1 % (measured 2e-5); --reuse; a bad pattern: exit 2.
 st = os.path.join(work, "study")
 study = os.path.join(repo, "scripts", "tire_study")
 coarse_study = coarse + coarse_ramps
@@ -131,6 +131,17 @@ try:
         check(os.path.getsize(os.path.join(st, f)) > 500, f"{f} written")
 except (KeyError, IndexError, ValueError, FileNotFoundError) as e:
     check(False, f"tire_study results parsed: {e}")
+# --reuse goes on from the free-rolling checkpoint: not run again, its recorded wall time kept
+wt_path = os.path.join(st, "wall_times.json")
+wt0 = json.load(open(wt_path))["smooth/pcam"] if os.path.isfile(wt_path) else {}
+r = sh([study, "--patterns", "smooth", "--areas", "pcam", "--angles", "2", "--slips", "",
+        "--warmup", "0.02", "--hold", "0.006", "--window", "0.003", "--ramp", "0.001",
+        "--reuse", "--grip", grip, "--out", st, *coarse_study])
+wt1 = json.load(open(wt_path))["smooth/pcam"] if os.path.isfile(wt_path) else {}
+check(r.returncode == 0 and "free rolling reused" in r.stdout and wt0.get("free", 0) > 0 and
+      wt1.get("free") == wt0.get("free") and wt1.get("cornering", 0) > 0,
+      f"tire_study --reuse: exit {r.returncode}, the free run reused, its wall time kept "
+      f"({wt0.get('free')} -> {wt1.get('free')} s)")
 r = sh([study, "--patterns", "slick", "--out", st])
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_study --patterns slick: exit {r.returncode}, {r.stderr.strip()}")
