@@ -59,26 +59,17 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
   for (const char* s : kContact) want_contact |= sel.has(s);
   std::vector<double> stress, sed;
   if (want_stress || want_sed) {
-    stress.resize(9 * size_t(ne));
+    // element_fields gives xx yy zz xy yz xz (6 per element, packed); kept so (gathered and
+    // written from these 6: the frame's largest buffer is 6, not 9, values per element)
+    stress.resize(6 * size_t(ne));
     sed.resize(ne);
     block.element_fields(src.nf.u.data(), stress.data(), sed.data());
-    // element_fields gives xx yy zz xy yz xz (6 per element, packed). Written as the full 3 x 3
-    // tensor, row-major (XDMF "Tensor", for ParaView's tensor filters; its readers label the
-    // components 0..8), and as the six named scalars stress_xx ... stress_xz that every reader
-    // shows by name. (A symmetric "Tensor6" is stored xx xy xz yy yz zz by the XDMF convention
-    // but labelled XX YY ZZ XY YZ XZ by ParaView's Xdmf3 reader: its "ZZ" would show a shear.)
-    // Expanded in place from the last element down, so that no 6-per-element copy is needed.
-    for (int e = ne - 1; e >= 0; --e) {
-      const double* a = &stress[6 * size_t(e)];
-      const double full[9] = {a[0], a[3], a[5], a[3], a[1], a[4], a[5], a[4], a[2]};
-      std::copy(full, full + 9, &stress[9 * size_t(e)]);
-    }
   }
   // on one rank these are the local arrays themselves; on more, rank 0's gathered copies
   std::vector<double> bu, bv, bs, bw, bc;
   const double* U = sel.has("displacement") ? ex.gather_nodes(src.nf.u.data(), 3, bu) : nullptr;
   const double* V = sel.has("velocity") ? ex.gather_nodes(src.nf.v.data(), 3, bv) : nullptr;
-  const double* S = want_stress ? ex.gather_elements(stress.data(), 9, bs) : nullptr;
+  const double* S = want_stress ? ex.gather_elements(stress.data(), 6, bs) : nullptr;
   const double* W = want_sed ? ex.gather_elements(sed.data(), 1, bw) : nullptr;
   // the part of each element (its index in scene.parts), for scenes with named parts
   std::vector<double> part, bp;
@@ -155,13 +146,18 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
     for (const auto& f : nodal)
       if (sel.has(f.name.c_str())) nf.push_back(f);
     if (S) {
-      // the named components: columns of the gathered tensor, written without a copy
-      static const std::pair<const char*, int> kPart[6] = {{"stress_xx", 0}, {"stress_yy", 4},
-                                                           {"stress_zz", 8}, {"stress_xy", 1},
-                                                           {"stress_yz", 5}, {"stress_xz", 2}};
-      if (sel.has("stress")) ef.push_back({"stress", 9, S});
+      // Written as the full 3 x 3 tensor, row-major (XDMF "Tensor", for ParaView's tensor
+      // filters; its readers label the components 0..8), and as the six named scalars
+      // stress_xx ... stress_xz that every reader shows by name. (A symmetric "Tensor6" is stored
+      // xx xy xz yy yz zz by the XDMF convention but labelled XX YY ZZ XY YZ XZ by ParaView's
+      // Xdmf3 reader: its "ZZ" would show a shear.) Both are columns of the 6 per element,
+      // written without a copy: the tensor's row-major components xx xy xz yx yy yz zx zy zz.
+      static const int kFull[9] = {0, 3, 5, 3, 1, 4, 5, 4, 2};
+      static const char* const kName[6] = {"stress_xx", "stress_yy", "stress_zz",
+                                           "stress_xy", "stress_yz", "stress_xz"};
+      if (sel.has("stress")) ef.push_back({"stress", 9, S, 6, kFull});
       for (int k = 0; k < 6; ++k)
-        if (sel.has(kPart[k].first)) ef.push_back({kPart[k].first, 1, S + kPart[k].second, 9});
+        if (sel.has(kName[k])) ef.push_back({kName[k], 1, S + k, 6});
     }
     if (W) ef.push_back({"strain_energy_density", 1, W});
     if (P) ef.push_back({"part", 1, P});

@@ -91,7 +91,7 @@ void clone_file(const fs::path& from, const fs::path& to) {
 /// Writes a contiguous dataset loc/name of shape dims (1-D or 2-D) from data in memory type mem.
 void write_dataset(hid_t loc, const std::string& name, const std::string& object, hid_t file_type,
                    hid_t mem_type, std::vector<hsize_t> dims, const void* data,
-                   const std::string& path, hsize_t stride = 0) {
+                   const std::string& path, hsize_t stride = 0, const int* columns = nullptr) {
   Space space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), path,
                     "create dataspace for " + object));
   Dataset set(check(
@@ -100,7 +100,23 @@ void write_dataset(hid_t loc, const std::string& name, const std::string& object
   hsize_t count = 1;
   for (hsize_t d : dims) count *= d;
   // HDF5 refuses a null buffer even for zero elements (an empty mesh or field)
-  if (count > 0 && stride > 0) {
+  if (count > 0 && stride > 0 && columns) {
+    // component c of each file row from memory column columns[c] of rows of `stride` values
+    const hsize_t cols = dims.size() > 1 ? dims[1] : 1;
+    const hsize_t mem_dims[2] = {dims[0], stride}, file_dims[2] = {dims[0], cols};
+    Space mem(check(H5Screate_simple(2, mem_dims, nullptr), path, "create memory space"));
+    Space file(check(H5Screate_simple(2, file_dims, nullptr), path, "create file space"));
+    for (hsize_t c = 0; c < cols; ++c) {
+      const hsize_t ms[2] = {0, static_cast<hsize_t>(columns[c])}, fs[2] = {0, c};
+      const hsize_t block[2] = {dims[0], 1};
+      check(H5Sselect_hyperslab(mem.get(), H5S_SELECT_SET, ms, nullptr, block, nullptr), path,
+            "select a component of " + object);
+      check(H5Sselect_hyperslab(file.get(), H5S_SELECT_SET, fs, nullptr, block, nullptr), path,
+            "select a component of " + object);
+      check(H5Dwrite(set.get(), mem_type, mem.get(), file.get(), H5P_DEFAULT, data), path,
+            "write dataset " + object);
+    }
+  } else if (count > 0 && stride > 0) {
     // memory rows of `stride` values, of which the first dims[1] (or 1) are the dataset's
     const hsize_t cols = dims.size() > 1 ? dims[1] : 1;
     const hsize_t mem_dims[2] = {dims[0], stride}, start[2] = {0, 0}, block[2] = {dims[0], cols};
@@ -351,9 +367,11 @@ void FieldsWriter::write_frame(double t, const std::vector<Field>& node_fields,
     for (const auto& f : fields) {
       std::vector<hsize_t> dims{static_cast<hsize_t>(rows)};
       if (f.components > 1) dims.push_back(static_cast<hsize_t>(f.components));
-      const hsize_t stride = f.stride > f.components ? static_cast<hsize_t>(f.stride) : 0;
+      const hsize_t stride = f.stride > f.components || (f.columns && f.stride > 0)
+                                 ? static_cast<hsize_t>(f.stride)
+                                 : 0;
       write_dataset(g.get(), f.name, where + "/" + f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims,
-                    f.values, path, stride);
+                    f.values, path, stride, stride ? f.columns : nullptr);
       write_text_attribute(g.get(), f.name, "center", center, where + "/" + f.name, path);
       const OutputEntry* e = find_output(
           std::strcmp(center, "Node") == 0 ? "fields.h5 (nodes)" : "fields.h5 (elements)", f.name);

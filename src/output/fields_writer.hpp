@@ -38,12 +38,14 @@ class FieldsWriter {
 
   /// A field of one frame: name, components per entity (1, 3, 6 or 9), values [n][ncomp];
   /// with a stride, values [n][stride] of which the first `components` of each row are
-  /// written (components of a larger array, without a copy).
+  /// written (components of a larger array, without a copy); with columns too, component c
+  /// is column columns[c] of the row (a symmetric tensor stored as 6 written as 9).
   struct Field {
     std::string name;
     int components;
     const double* values;
-    int stride = 0;  ///< values per entity in memory; 0: components
+    int stride = 0;                ///< values per entity in memory; 0: components
+    const int* columns = nullptr;  ///< with a stride: the memory column of each component
   };
 
   /// Writes one frame at time t; node_fields have num_nodes rows, element_fields num_elements.
