@@ -326,6 +326,34 @@ TEST(FieldsWriter, ThreeFramesReadBackExactly) {
   EXPECT_NE(xml.find("<Time Value=\"0.00033333333333333332\"/>"), std::string::npos);
 }
 
+// Fields written from columns of a larger array: a stride alone (the first components of each
+// row), and a stride with a column map (a symmetric tensor stored as 6 values written as its 9
+// row-major components; a column of it as a scalar): read back exactly.
+TEST(FieldsWriter, StridedAndMappedColumnsReadBackExactly) {
+  const fs::path dir = test_dir("columns");
+  FieldsWriter w(dir.string(), mesh_x0(), mesh_hex());
+  // two elements, xx yy zz xy yz xz each
+  const std::vector<double> sym = {1, 2, 3, 4, 5, 6, 11, 12, 13, 14, 15, 16};
+  static const int kFull[9] = {0, 3, 5, 3, 1, 4, 5, 4, 2};
+  std::vector<double> nodal(12 * 4);
+  for (size_t k = 0; k < nodal.size(); ++k) nodal[k] = 0.5 * double(k);
+  w.write_frame(1e-3, {{"displacement", 3, nodal.data(), 4}},
+                {{"stress", 9, sym.data(), 6, kFull}, {"stress_yz", 1, sym.data() + 4, 6}});
+  hid_t file = H5Fopen((dir / "fields.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  std::vector<hsize_t> dims;
+  EXPECT_EQ(read_all<double>(file, "/frame_000000/stress", &dims),
+            (std::vector<double>{1, 4, 6, 4, 2, 5, 6, 5, 3, 11, 14, 16, 14, 12, 15, 16, 15, 13}));
+  EXPECT_EQ(dims, (std::vector<hsize_t>{2, 9}));
+  EXPECT_EQ(read_all<double>(file, "/frame_000000/stress_yz", &dims), (std::vector<double>{5, 15}));
+  std::vector<double> u;
+  for (int i = 0; i < 12; ++i)
+    for (int c = 0; c < 3; ++c) u.push_back(nodal[4 * i + c]);
+  EXPECT_EQ(read_all<double>(file, "/frame_000000/displacement", &dims), u);
+  EXPECT_EQ(dims, (std::vector<hsize_t>{12, 3}));
+  H5Fclose(file);
+}
+
 // A restart's writer starts with the frames of an earlier fields.h5 before a time: copied with
 // their values, times and centres, numbered on, and named by the index; in another directory
 // or in place (the earlier file is the one being replaced).
