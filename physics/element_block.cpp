@@ -25,6 +25,14 @@ constexpr double kH[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
                              {1, -1, -1, 1, -1, 1, 1, -1},
                              {-1, 1, -1, 1, 1, -1, 1, -1}};
 
+// The Flanagan-Belytschko hourglass shape vector gamma_ma = (h_ma - hx_m . B_a) / 8 from
+// hx_m = sum_b h_mb X_b and the element's B_a, formed in each step from the stored hx and B0
+// (12 values per element instead of gamma's 32): one expression for the scalar and the
+// batched loops, so that they round alike.
+inline double gamma_vector(int m, int a, const double hx[3], const double Ba[3]) {
+  return (kH[m][a] - hx[0] * Ba[0] - hx[1] * Ba[1] - hx[2] * Ba[2]) * 0.125;
+}
+
 struct GaussTables {
   double N[8][8];      // [gp][a]
   double dN[8][8][3];  // [gp][a][k] = dN_a/dxi_k at gp
@@ -144,7 +152,7 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
   Mc_.resize(batched_size(ne, 9));
   mass_weights_.assign(8 * size_t(ne), 0.0);
   if (reduced) {
-    gamma_.resize(batched_size(ne, 32));
+    hx_.resize(batched_size(ne, 12));
     if (assumed)
       frame_.resize(batched_size(ne, 12));
     else
@@ -194,15 +202,14 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
     const double dc = t3::det(Jc);
     for (int k = 0; k < 9; ++k) Mc_[bat(e, k, 9)] = Cc[k] / dc;
     if (reduced) {
-      // gamma_ia = (h_ia - (sum_b h_ib X_b) . B_a) / 8: orthogonal to every linear field, so
-      // the hourglass force vanishes for rigid motion and homogeneous strain (patch test).
+      // gamma_ia = (h_ia - (sum_b h_ib X_b) . B_a) / 8 (gamma_vectors): orthogonal to every
+      // linear field, so the hourglass force vanishes for rigid motion and homogeneous strain
+      // (patch test). Stored: sum_b h_ib X_b (12 values, not gamma's 32); the loops form gamma.
       for (int i = 0; i < 4; ++i) {
         double hx[3] = {};
         for (int b = 0; b < 8; ++b)
           for (int j = 0; j < 3; ++j) hx[j] += kH[i][b] * X[b][j];
-        for (int a = 0; a < 8; ++a)
-          gamma_[bat(e, 8 * i + a, 32)] =
-              (kH[i][a] - hx[0] * B[a][0] - hx[1] * B[a][1] - hx[2] * B[a][2]) / 8;
+        for (int j = 0; j < 3; ++j) hx_[bat(e, 3 * i + j, 12)] = hx[j];
       }
       // kappa = 16/3 s G V B:B; with s = 0.5 the xi*eta mode of a cube has the energy of a
       // fully integrated element at nu = 0 (docs/theory.md).
@@ -219,7 +226,7 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
     }
   }
   pad_batches(B0_, ne, 24);
-  pad_batches(gamma_, ne, 32);
+  pad_batches(hx_, ne, 12);
   pad_batches(frame_, ne, 12);
   pad_batches(Mc_, ne, 9);
 }
@@ -345,9 +352,11 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
   const int ne = num_elements();
   for (int e = 0; e < ne; ++e) {
     const auto& c = conn_[e];
-    double B[24], g[32], Mc[9];
+    double B[24], hx[12], g[32], Mc[9];
     unbatch(B0_, e, 24, B);
-    unbatch(gamma_, e, 32, g);
+    unbatch(hx_, e, 12, hx);
+    for (int m = 0; m < 4; ++m)
+      for (int a = 0; a < 8; ++a) g[8 * m + a] = gamma_vector(m, a, &hx[3 * m], &B[3 * a]);
     unbatch(Mc_, e, 9, Mc);
     double ue[8][3], ve[8][3];
     gather(c, u, ue);
@@ -517,9 +526,21 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
   for (int b = 0; b < nb; ++b) {
     const int e0 = b * kW;
     const int nl = std::min(kW, ne - e0);
-    const double* B = &B0_[size_t(b) * 24 * kW];     // [24][kW]
-    const double* g = &gamma_[size_t(b) * 32 * kW];  // [32][kW]
-    const double* Mc = &Mc_[size_t(b) * 9 * kW];     // [9][kW]
+    const double* B = &B0_[size_t(b) * 24 * kW];    // [24][kW]
+    const double* hxb = &hx_[size_t(b) * 12 * kW];  // [12][kW]
+    alignas(64) double g[32 * kW];                  // gamma [32][kW], formed from hx and B
+    for (int m = 0; m < 4; ++m)
+      for (int a = 0; a < 8; ++a) {
+        GRIP_SIMD
+        for (int l = 0; l < kW; ++l) {
+          const double hl[3] = {hxb[(3 * m) * kW + l], hxb[(3 * m + 1) * kW + l],
+                                hxb[(3 * m + 2) * kW + l]};
+          const double Bl[3] = {B[(3 * a) * kW + l], B[(3 * a + 1) * kW + l],
+                                B[(3 * a + 2) * kW + l]};
+          g[(8 * m + a) * kW + l] = gamma_vector(m, a, hl, Bl);
+        }
+      }
+    const double* Mc = &Mc_[size_t(b) * 9 * kW];  // [9][kW]
     alignas(64) double ue[8][3][kW], ve[8][3][kW];
     alignas(64) double rho0[kW], V[kW], kap[kW];
     for (int l = 0; l < kW; ++l) {
