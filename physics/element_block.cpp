@@ -635,7 +635,7 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
       // polar decomposition F = R U, lane by lane as t3::polar_rotation: a lane stops updating
       // at the iteration where t3::polar_rotation stops; inverted lanes are not iterated
       alignas(64) double R[9][kW];
-      int done[kW];
+      alignas(64) long long done[kW];  // 0 or 1, 64 bits wide like the lanes it selects
       for (int l = 0; l < kW; ++l) done[l] = !(J[l] > 0.0);
       for (int k = 0; k < 9; ++k)
         for (int l = 0; l < kW; ++l) R[k][l] = F[k][l];
@@ -654,16 +654,27 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
           inv_cbrt_batch(ad, z);
         else
           for (int l = 0; l < kW; ++l) z[l] = 1.0;
-        int ndone = 0;
+        // the update (into Rn, with its change), then a select per lane, then the lanes' flags:
+        // three branch-free loops the compiler vectorises (one loop with the select and the
+        // count was not)
+        alignas(64) double Rn[9][kW], change[kW];
         GRIP_SIMD
         for (int l = 0; l < kW; ++l) {
-          double change = 0;
+          double c2 = 0;
           for (int k = 0; k < 9; ++k) {
             const double rk = 0.5 * (z[l] * R[k][l] + Rc[k][l] / (z[l] * d[l]));
-            change += (rk - R[k][l]) * (rk - R[k][l]);
-            R[k][l] = done[l] ? R[k][l] : rk;
+            c2 += (rk - R[k][l]) * (rk - R[k][l]);
+            Rn[k][l] = rk;
           }
-          done[l] = done[l] | (change < 1e-22);
+          change[l] = c2;
+        }
+        for (int k = 0; k < 9; ++k) {
+          GRIP_SIMD
+          for (int l = 0; l < kW; ++l) R[k][l] = done[l] ? R[k][l] : Rn[k][l];
+        }
+        long long ndone = 0;
+        for (int l = 0; l < kW; ++l) {
+          done[l] = done[l] | (change[l] < 1e-22);
           ndone += done[l];
         }
         if (ndone == kW) break;
