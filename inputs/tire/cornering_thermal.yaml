@@ -7,9 +7,8 @@
 # the isothermal run (f at 293.15 K); scripts/tire_thermal runs both and reports the
 # temperature maps, the mean contact temperature against time, Fy, and the thermal model's cost
 # against the mechanics' (docs/tire.md, "Tread temperature").
-# How long it runs: about 15 min on one core (0.25 s: 114,000 steps of about 6.8 ms, the cost
-# per step of inputs/tire/free_rolling.yaml), and the thermal model's share (177 s measured with
-# the earlier reduced tread, whose run took 1269 s).
+# How long it runs: 791 s on one core (0.25 s: 117,723 steps), of which the thermal model 80 s
+# against the mechanics' 678 s (measured beside the isothermal run on the other core).
 scene:
   title: Tire cornering at 60 km/h and 6 deg with frictional heating
   mesh:
