@@ -459,16 +459,29 @@ void Simulation::thermal_sync() {
 void Simulation::update_velocities(const StepTimes& st, PowerPair& external, PowerPair& viscous,
                                    double& check) {
   const int n_own = lm_.num_owned;
-  std::copy(nf_.v.begin(), nf_.v.begin() + 3 * n_own, nf_.v_prev.begin());
-  check = 0;
+  // v(n-1/2) kept and v(n+1/2) formed in one pass; the finiteness check sums |v| in three
+  // independent chains (one per component: a single chain is a serial dependency of 3n adds)
+  double* v = nf_.v.data();
+  double* vp = nf_.v_prev.data();
+  const double* f = nf_.f.data();
+  const double* im = nf_.inv_mass.data();
+  double c0 = 0, c1 = 0, c2 = 0;
   for (int i = 0; i < n_own; ++i) {
-    const double s = st.dt_avg * nf_.inv_mass[i];
-    for (int d = 0; d < 3; ++d) {
-      const double vn = nf_.v[3 * i + d] + s * nf_.f[3 * i + d];
-      nf_.v[3 * i + d] = vn;
-      check += std::abs(vn);
-    }
+    const double s = st.dt_avg * im[i];
+    double* vi = v + 3 * i;
+    double* pi = vp + 3 * i;
+    const double* fi = f + 3 * i;
+    pi[0] = vi[0];
+    pi[1] = vi[1];
+    pi[2] = vi[2];
+    vi[0] += s * fi[0];
+    vi[1] += s * fi[1];
+    vi[2] += s * fi[2];
+    c0 += std::abs(vi[0]);
+    c1 += std::abs(vi[1]);
+    c2 += std::abs(vi[2]);
   }
+  check = c0 + c1 + c2;
   const bool root = ex_->rank() == 0;
   for (auto& c : constraints_) c->impose(st, nf_, *ex_, root, external);
   if (!loads_.empty()) {
@@ -482,13 +495,21 @@ void Simulation::update_velocities(const StepTimes& st, PowerPair& external, Pow
         external.next += fe * nf_.v[3 * i + d];
       }
   }
-  if (alpha_damp_ > 0)
-    for (int i = 0; i < n_own; ++i)
+  if (alpha_damp_ > 0) {
+    // the damping force's power at both half steps, one accumulator per component (as above)
+    const double* m = nf_.mass.data();
+    double p[3] = {0, 0, 0}, q[3] = {0, 0, 0};
+    for (int i = 0; i < n_own; ++i) {
+      const double am = alpha_damp_ * m[i];
       for (int d = 0; d < 3; ++d) {
-        const double fd = alpha_damp_ * nf_.mass[i] * nf_.v_prev[3 * i + d];
-        viscous.prev += fd * nf_.v_prev[3 * i + d];
-        viscous.next += fd * nf_.v[3 * i + d];
+        const double fd = am * vp[3 * i + d];
+        p[d] += fd * vp[3 * i + d];
+        q[d] += fd * v[3 * i + d];
       }
+    }
+    viscous.prev += p[0] + p[1] + p[2];
+    viscous.next += q[0] + q[1] + q[2];
+  }
 }
 
 // Penetration and friction-clamp watchdogs (cmax: max pressure, penetration over ranks).
