@@ -367,9 +367,9 @@ void FieldsWriter::write_frame(double t, const std::vector<Field>& node_fields,
     for (const auto& f : fields) {
       std::vector<hsize_t> dims{static_cast<hsize_t>(rows)};
       if (f.components > 1) dims.push_back(static_cast<hsize_t>(f.components));
-      const hsize_t stride = f.stride > f.components || (f.columns && f.stride > 0)
-                                 ? static_cast<hsize_t>(f.stride)
-                                 : 0;
+      // rows of memory wider than the field, or a column map: a strided write
+      const bool strided = f.stride > 0 && (f.stride > f.components || f.columns);
+      const hsize_t stride = strided ? static_cast<hsize_t>(f.stride) : 0;
       write_dataset(g.get(), f.name, where + "/" + f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, dims,
                     f.values, path, stride, stride ? f.columns : nullptr);
       write_text_attribute(g.get(), f.name, "center", center, where + "/" + f.name, path);

@@ -17,27 +17,15 @@ runs every user plot script and checks:
     run, a frame the run does not have, and a run directory given to plot_study.
 Usage: test_plot_scripts.py GRIP_EXECUTABLE WORK_DIR MPIEXEC
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
-import csv, json, os, re, shutil, subprocess, sys, textwrap
+import csv, json, os, re, shutil, sys, textwrap
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_harness import REPO, Harness  # noqa: E402
 
 grip, work, mpiexec = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2]), sys.argv[3]
-scripts = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                       "scripts")
-shutil.rmtree(work, ignore_errors=True)
-elsewhere = os.path.join(work, "elsewhere")
-os.makedirs(elsewhere)
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
-passed = failed = 0
-
-
-def check(ok, what):
-    global passed, failed
-    print(("ok:   " if ok else "FAIL: ") + what)
-    passed, failed = passed + bool(ok), failed + (not ok)
-
-
-def sh(cmd, cwd=elsewhere):
-    return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=120)
+scripts = os.path.join(REPO, "scripts")
+h = Harness(work, timeout=120)
+check, sh, elsewhere = h.check, h.sh, h.elsewhere
 
 
 scene = os.path.join(work, "slide.yaml")
@@ -193,5 +181,4 @@ check(r.returncode == 0 and os.path.isfile(f"{elsewhere}/s.png"),
       f"plot_study CSV -o s.png (exit {r.returncode})")
 refused([f"{scripts}/plot_study", f"{work}/slide"], "not the output of grip study",
         "plot_study on a run directory")
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+h.finish()

@@ -15,28 +15,16 @@
     --column, no node with --min-rows rows, a gap in the rows.
 Usage: test_probe_spectrum.py GRIP_EXECUTABLE WORK_DIR MPIEXEC
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
-import csv, json, math, os, random, shutil, subprocess, sys
+import csv, json, math, os, random, sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_harness import REPO, Harness  # noqa: E402
 
 grip, work, mpiexec = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2]), sys.argv[3]
-repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+repo = REPO
 script = os.path.join(repo, "scripts", "probe_spectrum")
-shutil.rmtree(work, ignore_errors=True)
-elsewhere = os.path.join(work, "elsewhere")
-os.makedirs(elsewhere)
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
-passed = failed = 0
-
-
-def check(ok, what):
-    global passed, failed
-    print(("ok:   " if ok else "FAIL: ") + what)
-    passed, failed = passed + bool(ok), failed + (not ok)
-
-
-def sh(cmd):
-    return subprocess.run(cmd, cwd=elsewhere, capture_output=True, text=True, timeout=300,
-                          env=env)
+h = Harness(work)
+check, sh, elsewhere = h.check, h.sh, h.elsewhere
 
 
 def table(stdout):
@@ -56,12 +44,12 @@ cols = ["time", "probe", "node", "ux", "uy", "uz", "vx", "vy", "vz", "contact_pr
 syn = os.path.join(work, "synthetic")
 os.makedirs(syn)
 rng = random.Random(7)
-f0, amp, h = 880.0, 2.0, 20e-6
+f0, amp, row_step = 880.0, 2.0, 20e-6
 with open(os.path.join(syn, "probes.csv"), "w", newline="") as fh:
     w = csv.writer(fh)
     w.writerow(cols)
     for k in range(1000):  # 20 ms of rows
-        t = k * h + rng.uniform(0.0, 2.5e-6)
+        t = k * row_step + rng.uniform(0.0, 2.5e-6)
         on = 0.005 <= t < 0.011 and k != 400
         vy = (amp * math.sin(2 * math.pi * f0 * t) + 3.0 + 200.0 * (t - 0.008)
               - 4e4 * (t - 0.008) ** 2) if 0.005 <= t < 0.011 else 0.0
@@ -131,5 +119,4 @@ for n in (1, 2):
     peaks.append(tb.get("peak"))
 check(peaks[0] is not None and peaks[0] == peaks[1], f"the same peak on 1 and 2 ranks: {peaks}")
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+h.finish()

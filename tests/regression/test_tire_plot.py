@@ -12,27 +12,16 @@ Runs inputs/tire/mesh_blocks.yaml made small with --set (16 sectors, 4 pitches: 
     for a directory that is not a run.
 Usage: test_tire_plot.py GRIP_EXECUTABLE WORK_DIR MPIEXEC
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
-import os, re, shutil, subprocess, sys
+import os, re, sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_harness import REPO, Harness  # noqa: E402
 
 grip, work, mpiexec = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2]), sys.argv[3]
-repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+repo = REPO
 script = os.path.join(repo, "scripts", "plot_tire_pattern")
-shutil.rmtree(work, ignore_errors=True)
-elsewhere = os.path.join(work, "elsewhere")
-os.makedirs(elsewhere)
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
-passed = failed = 0
-
-
-def check(ok, what):
-    global passed, failed
-    print(("ok:   " if ok else "FAIL: ") + what)
-    passed, failed = passed + bool(ok), failed + (not ok)
-
-
-def sh(cmd):
-    return subprocess.run(cmd, cwd=elsewhere, env=env, capture_output=True, text=True, timeout=120)
+h = Harness(work, timeout=120)
+check, sh, elsewhere = h.check, h.sh, h.elsewhere
 
 
 small = ["--set", "scene.mesh.tire.cells_around=16", "--set", "scene.mesh.pattern.pitches=4",
@@ -79,5 +68,4 @@ check(r.returncode == 2 and "not a tire" in r.stderr and len(r.stderr.strip().sp
 r = sh([script, elsewhere])
 check(r.returncode == 2 and "not a grip run directory" in r.stderr,
       f"a directory that is not a run refused: exit {r.returncode}, {r.stderr.strip()}")
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+h.finish()

@@ -20,24 +20,15 @@ sectors, 4 cells across, shortened ramps: a few seconds each):
     coarse rigid-carcass tire (below).
 Usage: test_tire_scripts.py GRIP_EXECUTABLE WORK_DIR
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
-import json, math, os, re, shutil, subprocess, sys
+import json, math, os, re, sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_harness import REPO, Harness  # noqa: E402
 
 grip, work = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-shutil.rmtree(work, ignore_errors=True)
-elsewhere = os.path.join(work, "elsewhere")
-os.makedirs(elsewhere)
-passed = failed = 0
-
-
-def check(ok, what):
-    global passed, failed
-    print(("ok:   " if ok else "FAIL: ") + what)
-    passed, failed = passed + bool(ok), failed + (not ok)
-
-
-def sh(cmd):
-    return subprocess.run(cmd, cwd=elsewhere, capture_output=True, text=True, timeout=300)
+repo = REPO
+h = Harness(work, timeout=300)
+check, sh, elsewhere = h.check, h.sh, h.elsewhere
 
 
 coarse = ["--set", "scene.mesh.tire.cells_around=24", "--set", "scene.mesh.tire.cells_across=4",
@@ -271,5 +262,4 @@ check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
 r = sh([bc, plain])
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_brush_check on a run that is not a tire: exit {r.returncode}, {r.stderr.strip()}")
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+h.finish()
