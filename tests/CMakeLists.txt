@@ -67,6 +67,13 @@ add_test(NAME regression_tire_plot
                  $<TARGET_FILE:grip> ${PROJECT_BINARY_DIR}/test_tmp/tire_plot
                  ${MPIEXEC_EXECUTABLE})
 set_tests_properties(regression_tire_plot PROPERTIES LABELS regression TIMEOUT 300 PROCESSORS 2)
+# scripts/linear_hex_elements from another directory: the equivalence of the enhanced-strain
+# elements and asqbi on boxes, the block's errors, grip's assumed_strain and fbar against it,
+# the cantilever with the beam's clamp, the refusals (exit 2).
+add_test(NAME regression_linear_hex_elements
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/test_linear_hex_elements.py
+                 $<TARGET_FILE:grip> ${PROJECT_BINARY_DIR}/test_tmp/linear_hex_elements)
+set_tests_properties(regression_linear_hex_elements PROPERTIES LABELS regression TIMEOUT 120)
 # scripts/probe_spectrum on a synthetic tone (its frequency to an FFT bin) and on real probe
 # histories (1 and 2 ranks) from another directory; the refusals (exit 2).
 add_test(NAME regression_probe_spectrum
