@@ -289,6 +289,19 @@ inline double assumed_strain_hourglass(const double (*ql)[3], const double* ia, 
   return E;
 }
 
+// M = R0 sum_m Ql_m x ql_m: the moment of the hourglass forces Ql_m about the amplitudes ql_m
+// (element axes), turned to the reference axes by the rotation R0 (the first 9 values of fr)
+inline void moment_of_modes(const double* fr, const double (*Ql)[3], const double (*ql)[3],
+                            double* M) {
+  double m[3] = {0, 0, 0};
+  for (int k = 0; k < 4; ++k) {
+    m[0] += Ql[k][1] * ql[k][2] - Ql[k][2] * ql[k][1];
+    m[1] += Ql[k][2] * ql[k][0] - Ql[k][0] * ql[k][2];
+    m[2] += Ql[k][0] * ql[k][1] - Ql[k][1] * ql[k][0];
+  }
+  for (int i = 0; i < 3; ++i) M[i] = fr[3 * i] * m[0] + fr[3 * i + 1] * m[1] + fr[3 * i + 2] * m[2];
+}
+
 // On the lane loops: their iterations are independent (GCC: no dependence to prove; not
 // `omp simd`, whose privatised copies of the per-lane arrays GCC 12 cannot vectorise).
 #if defined(__clang__)
@@ -436,18 +449,10 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
         for (int k = 0; k < 3; ++k) Ql[m][k] *= G;
       // the variation of R: dE = sum_m Ql_m . T^T dq_m + M . w with R^T dR = skew(w),
       // M = sum_m (R0 Ql_m) x (R^T q_m), and w = Y^-1 axial(R^T dF - dF^T R), Y = tr(U) I - U,
-      // U = R^T F; so the second term is (R skew(Y^-1 M)) : dF, a stress on B (theory.md 3)
-      double M[3] = {};
-      for (int m = 0; m < 4; ++m) {
-        double Pm[3], pm[3];
-        for (int i = 0; i < 3; ++i) {
-          Pm[i] = fr[3 * i] * Ql[m][0] + fr[3 * i + 1] * Ql[m][1] + fr[3 * i + 2] * Ql[m][2];
-          pm[i] = fr[3 * i] * ql[m][0] + fr[3 * i + 1] * ql[m][1] + fr[3 * i + 2] * ql[m][2];
-        }
-        M[0] += Pm[1] * pm[2] - Pm[2] * pm[1];
-        M[1] += Pm[2] * pm[0] - Pm[0] * pm[2];
-        M[2] += Pm[0] * pm[1] - Pm[1] * pm[0];
-      }
+      // U = R^T F; so the second term is (R skew(Y^-1 M)) : dF, a stress on B (theory.md 3).
+      // R^T q_m = R0 ql_m, and a rotation carries cross products: M = R0 sum_m Ql_m x ql_m
+      double M[3];
+      moment_of_modes(fr, Ql, ql, M);
       double U[9], Y[9], Yc[9];
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
@@ -674,7 +679,7 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
         }
         long long ndone = 0;
         for (int l = 0; l < kW; ++l) {
-          done[l] = done[l] | (change[l] < 1e-22);
+          done[l] = done[l] | (change[l] < 1e-16);
           ndone += done[l];
         }
         if (ndone == kW) break;
@@ -713,17 +718,8 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
         for (int m = 0; m < 4; ++m)
           for (int k = 0; k < 3; ++k) Ql[m][k] *= G;
         // the variation of R (reduced_forces)
-        double M[3] = {0, 0, 0};
-        for (int m = 0; m < 4; ++m) {
-          double Pm[3], pm[3];
-          for (int i = 0; i < 3; ++i) {
-            Pm[i] = fr[3 * i] * Ql[m][0] + fr[3 * i + 1] * Ql[m][1] + fr[3 * i + 2] * Ql[m][2];
-            pm[i] = fr[3 * i] * ql[m][0] + fr[3 * i + 1] * ql[m][1] + fr[3 * i + 2] * ql[m][2];
-          }
-          M[0] += Pm[1] * pm[2] - Pm[2] * pm[1];
-          M[1] += Pm[2] * pm[0] - Pm[0] * pm[2];
-          M[2] += Pm[0] * pm[1] - Pm[1] * pm[0];
-        }
+        double M[3];
+        moment_of_modes(fr, Ql, ql, M);
         double U[9], Y[9], Yc[9];
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j)

@@ -50,8 +50,10 @@ inline double trace(const double* A) {
 
 /// Rotation R of the polar decomposition A = R U (det A > 0): Newton's iteration
 /// R <- (z R + R^-T / z) / 2 with the determinant scaling z = |det R|^(-1/3) (Higham 1986) on the
-/// first two iterations, to a change below 1e-11 (quadratic convergence: R is then orthogonal to
-/// rounding). A rotation is returned after one iteration. No allocation.
+/// first two iterations, until an update changes R by less than 1e-8 (Frobenius norm): the
+/// iteration converges quadratically (sigma - 1 -> (sigma - 1)^2 / (2 sigma) for each singular
+/// value), so the result of that update is within 1e-16 of orthogonal: rounding. A rotation is
+/// returned after one iteration. No allocation.
 inline void polar_rotation(const double* A, double* R) {
   double C[9];
   for (int k = 0; k < 9; ++k) R[k] = A[k];
@@ -65,7 +67,7 @@ inline void polar_rotation(const double* A, double* R) {
       change += (r - R[k]) * (r - R[k]);
       R[k] = r;
     }
-    if (change < 1e-22) break;
+    if (change < 1e-16) break;
   }
 }
 

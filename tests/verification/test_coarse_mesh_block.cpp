@@ -20,7 +20,9 @@
 // reduced's 32^3 value is 1.5486e-4: the reference is good to about 0.05 %.
 // Requirement: the assumed_strain element within 2 % of the converged value at 4^3. NOT MET:
 // measured -3.5 % at 4^3 (its hourglass energy is 2.6 % of the internal energy, against 0.6 %
-// for reduced, which is within 0.1 % on this scene); -1.5 % at 8^3. The test asserts the
+// for reduced, which is within 0.1 % on this scene); -1.5 % at 8^3. The fully integrated
+// enhanced-strain elements (Simo-Rifai's 9 modes, Puso's 12) give the same -3.45 % on this
+// mesh (scripts/linear_hex_elements, linear: docs/theory.md section 3). The test asserts the
 // measured levels as regression bounds (4 % at 4^3, 2 % at 8^3) and records the 2 % target as
 // missed for docs/verification.md.
 #include <gtest/gtest.h>
