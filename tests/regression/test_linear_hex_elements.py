@@ -2,14 +2,15 @@
 """scripts/linear_hex_elements as a user runs it, from another directory:
   - the bonded block on 4^3 cells: eas9, eas12 (Puso's enhanced modes) and asqbi give the same
     compliance to 1e-4 (the equivalence of docs/theory.md on boxes), and the element errors
-    stated in docs/theory.md (asqbi -3.45 %, bbar -1.66 %, full -23.3 %, to 0.05 %);
+    stated in docs/theory.md (asqbi -3.45 %, bbar -1.66 %, full -23.3 %, asmd -0.99 %, to
+    0.05 %);
   - the same block in grip (inputs/verification/bonded_block.yaml with a linear_elastic rubber of
     the same G and K and a pressure of 500 Pa, small enough that the geometric nonlinearity is
     below 1e-4): grip's assumed_strain and fbar give the script's asqbi and bbar to 1e-3 (the
     dynamic run settles to KE/IE below 1e-6, which bounds the difference of a static answer);
   - the cantilever with the beam's clamp, 2 elements through the thickness: asqbi within 1 %
     of Timoshenko for nu = 0.3 and K/G = 1000, L/h = 4 and 10 (test_coarse_mesh_bending's
-    figures: -0.44, -0.12, -0.46, -0.16 %);
+    figures: -0.44, -0.12, -0.46, -0.16 %), asmd 6-10 % too flexible (docs/theory.md: 7-9 %);
   - refusals with exit 2 and one line on stderr: an unknown element, odd cells, a bad case.
 Usage: test_linear_hex_elements.py GRIP_EXECUTABLE WORK_DIR
 Prints one line per check and 'N passed, M failed'; exits 1 on a failure."""
@@ -31,12 +32,13 @@ for line in r.stdout.splitlines()[1:]:
     f = line.split()
     if len(f) == 4:
         uc[f[0]], err[f[0]] = float(f[2]), float(f[3])
-check(set(uc) == {"full", "bbar", "eas9", "eas12", "asqbi"}, f"block: all five elements ({sorted(uc)})")
-if len(uc) == 5:
+check(set(uc) == {"full", "bbar", "eas9", "eas12", "asqbi", "asmd"},
+      f"block: all six elements ({sorted(uc)})")
+if len(uc) == 6:
     for k in ("eas9", "eas12"):
         d = abs(uc[k] / uc["asqbi"] - 1)
         check(d < 1e-4, f"block: {k} = asqbi to 1e-4 (difference {d:.2e})")
-    for k, e in (("asqbi", -0.0345), ("bbar", -0.0166), ("full", -0.2327)):
+    for k, e in (("asqbi", -0.0345), ("bbar", -0.0166), ("full", -0.2327), ("asmd", -0.0099)):
         check(abs(err[k] - e) < 5e-4, f"block: {k} error {err[k]:+.4f} (docs: {e:+.4f})")
 
 # --- the same block in grip, linear_elastic, small pressure
@@ -64,13 +66,17 @@ for form, kind in (("assumed_strain", "asqbi"), ("fbar", "bbar")):
               f"({d:.1e})")
 
 # --- the cantilever, the beam's clamp
-r = hn.sh([script, "cantilever", "--elements", "asqbi", "--through", "2"])
+r = hn.sh([script, "cantilever", "--elements", "asqbi,asmd", "--through", "2"])
 check(r.returncode == 0, f"cantilever: exit 0 (got {r.returncode})")
 rows = [l.split() for l in r.stdout.splitlines()[2:] if l.strip()]
-check(len(rows) == 4, f"cantilever: 4 rows ({len(rows)})")
+check(len(rows) == 8, f"cantilever: 8 rows ({len(rows)})")
 for f in rows:
     v = float(f[-1])
-    check(abs(v - 1) < 0.01, f"cantilever {' '.join(f[:-2])}: asqbi {v:.4f} within 1 % of Timoshenko")
+    if f[-2] == "asqbi":
+        check(abs(v - 1) < 0.01, f"cantilever {' '.join(f[:-2])}: asqbi {v:.4f} within 1 % of "
+              "Timoshenko")
+    else:  # docs/theory.md: ASMD is 7-9 % too flexible here
+        check(1.06 < v < 1.10, f"cantilever {' '.join(f[:-2])}: asmd {v:.4f} 6-10 % flexible")
 
 # --- refusals
 for args, what in ((["block", "--elements", "q4"], "unknown element"),
