@@ -144,7 +144,8 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
     nubar_ = nu / (1 - nu);
   }
   const int ne = num_elements();
-  const bool assumed = params_.formulation == Formulation::AssumedStrain;
+  const bool assumed = params_.formulation == Formulation::AssumedStrain ||
+                       params_.formulation == Formulation::OnePointFbar;
   const bool reduced = params_.formulation == Formulation::Reduced || assumed;
   rho_.assign(ne, params_.density);
   V0_.resize(ne);
@@ -289,6 +290,47 @@ inline double assumed_strain_hourglass(const double (*ql)[3], const double* ia, 
   return E;
 }
 
+// The hourglass energy of the mean-dilatation element (B-bar, the small-strain F-bar) at unit
+// shear modulus, in element axes: mu int |dev e|^2 dV of the modes' whole compatible strain
+// (no Poisson term, parasitic shears kept; the volume strain's mean is the 1-point one). Linear
+// in xi_l: e_kk = ql_(xi_k xi_l),k / a_k, e_jj = ql_(xi_j xi_l),j / a_j, the twist g_kj as in
+// assumed_strain_hourglass, the shears g_lk = ql_(xi_k xi_l),l / a_k, g_lj = ql_(xi_j xi_l),l /
+// a_j; xi eta zeta: e_k = ql_k / a_k (bilinear) and its shears ql_k / a_j (j != k). On a
+// parallelepiped, 1 point + this energy is the B-bar stiffness (docs/theory.md section 3).
+inline double mean_dilatation_hourglass(const double (*ql)[3], const double* ia, double V,
+                                        double (*Ql)[3]) {
+  double E = 0;
+  const double c = V / 3.0;  // integral of xi_l^2 dV
+  for (int m = 0; m < 4; ++m) Ql[m][0] = Ql[m][1] = Ql[m][2] = 0.0;
+  for (int l = 0; l < 3; ++l) {
+    const int k = (l + 1) % 3, j = (l + 2) % 3;
+    const int mk = kModeWithout[k], mj = kModeWithout[j];
+    const double ekk = ql[mj][k] * ia[k], ejj = ql[mk][j] * ia[j];
+    const double g = ql[mk][k] * ia[j] + ql[mj][j] * ia[k];
+    const double glk = ql[mj][l] * ia[k], glj = ql[mk][l] * ia[j];
+    const double tr3 = (ekk + ejj) / 3.0;
+    // mu |dev e|^2 = mu [(ekk - tr3)^2 + (ejj - tr3)^2 + tr3^2 + (g^2 + glk^2 + glj^2) / 2]
+    const double dk = ekk - tr3, dj = ejj - tr3;
+    E += c * (dk * dk + dj * dj + tr3 * tr3 + 0.5 * (g * g + glk * glk + glj * glj));
+    // d/d ekk of c (dk^2 + dj^2 + tr3^2) is 2 c dk (the deviator's derivative), likewise ejj
+    Ql[mj][k] += 2 * c * dk * ia[k];
+    Ql[mk][j] += 2 * c * dj * ia[j];
+    Ql[mk][k] += c * g * ia[j];
+    Ql[mj][j] += c * g * ia[k];
+    Ql[mj][l] += c * glk * ia[k];
+    Ql[mk][l] += c * glj * ia[j];
+  }
+  // xi*eta*zeta: mu (V/9) [(2/3) sum_k e_k^2 + (1/2) sum_{k != j} (ql_k / a_j)^2]
+  const double c4 = V / 9.0;
+  for (int k = 0; k < 3; ++k) {
+    const double e4 = ql[3][k] * ia[k];
+    const double s1 = ql[3][k] * ia[(k + 1) % 3], s2 = ql[3][k] * ia[(k + 2) % 3];
+    E += c4 * (2.0 / 3.0 * e4 * e4 + 0.5 * (s1 * s1 + s2 * s2));
+    Ql[3][k] = c4 * (4.0 / 3.0 * e4 * ia[k] + s1 * ia[(k + 1) % 3] + s2 * ia[(k + 2) % 3]);
+  }
+  return E;
+}
+
 // M = R0 sum_m Ql_m x ql_m: the moment of the hourglass forces Ql_m about the amplitudes ql_m
 // (element axes), turned to the reference axes by the rotation R0 (the first 9 values of fr)
 inline void moment_of_modes(const double* fr, const double (*Ql)[3], const double (*ql)[3],
@@ -357,9 +399,10 @@ inline void inv_cbrt_batch(const double* x, double* y) {
 
 }  // namespace
 
-template <bool kAssumedStrain, class Mat>
+template <int kStab, class Mat>
 ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, const double* v,
                                                double* f, bool energies) const {
+  constexpr bool kAssumedStrain = kStab > 0;  // 1: ASQBI, 2: mean dilatation (kStab)
   ElementStepResult r;
   const double b1 = params_.bv_linear, b2 = params_.bv_quadratic;
   const int ne = num_elements();
@@ -443,7 +486,9 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
       // material (lambda / mu and nubar fixed), G_t the current shear modulus
       double dG[9];
       const double G = mat.shear_tangent(F, C, J, Jm23, dG);
-      const double Ehat = assumed_strain_hourglass(ql, fr + 9, V, 1.0, lam_mu_, nubar_, Ql);
+      const double Ehat = kStab == 2
+                              ? mean_dilatation_hourglass(ql, fr + 9, V, Ql)
+                              : assumed_strain_hourglass(ql, fr + 9, V, 1.0, lam_mu_, nubar_, Ql);
       ehg = G * Ehat;
       for (int m = 0; m < 4; ++m)
         for (int k = 0; k < 3; ++k) Ql[m][k] *= G;
@@ -519,10 +564,11 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
 // same order; only contractions into fused multiply-adds and J^-2/3 (inv_cbrt_lane, within
 // 2 ulp of 1 / cbrt) round differently. The last batch is padded with the last element (its
 // lanes are computed and dropped).
-template <bool kAssumedStrain, class Mat>
+template <int kStab, class Mat>
 ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const double* u,
                                                        const double* v, double* f,
                                                        bool energies) const {
+  constexpr bool kAssumedStrain = kStab > 0;  // 1: ASQBI, 2: mean dilatation (kStab)
   ElementStepResult r;
   const double b1 = params_.bv_linear, b2 = params_.bv_quadratic;
   const double lam_mu = lam_mu_, nubar = nubar_;
@@ -713,7 +759,9 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
             ql[m][k] = T[k] * qm[m][0][l] + T[3 + k] * qm[m][1][l] + T[6 + k] * qm[m][2][l];
         double dG[9];
         const double G = mat.shear_tangent(Fl, Cl, J[l], Jm23[l], dG);
-        const double Ehat = assumed_strain_hourglass(ql, fr + 9, V[l], 1.0, lam_mu, nubar, Ql);
+        const double Ehat =
+            kStab == 2 ? mean_dilatation_hourglass(ql, fr + 9, V[l], Ql)
+                       : assumed_strain_hourglass(ql, fr + 9, V[l], 1.0, lam_mu, nubar, Ql);
         ehg[l] = G * Ehat;
         for (int m = 0; m < 4; ++m)
           for (int k = 0; k < 3; ++k) Ql[m][k] *= G;
@@ -989,9 +1037,11 @@ ElementStepResult ElementBlock::internal_forces(const double* u, const double* v
           const Viscoelastic<M> vm{m, prony_, ve_state_.data(), dt, G0_};
           switch (params_.formulation) {
             case Formulation::Reduced:
-              return reduced_forces<false>(vm, u, v, f, energies);
+              return reduced_forces<0>(vm, u, v, f, energies);
             case Formulation::AssumedStrain:
-              return reduced_forces<true>(vm, u, v, f, energies);
+              return reduced_forces<1>(vm, u, v, f, energies);
+            case Formulation::OnePointFbar:
+              return reduced_forces<2>(vm, u, v, f, energies);
             case Formulation::Full:
               return full_forces(vm, u, v, f, energies, false);
             case Formulation::Fbar:
@@ -1012,12 +1062,16 @@ ElementStepResult ElementBlock::internal_forces(const double* u, const double* v
         switch (params_.formulation) {
           case Formulation::Reduced:
             if constexpr (kBatchedLoop<std::decay_t<decltype(m)>>)
-              if (!scalar_loop_) return reduced_forces_batched<false>(m, u, v, f, energies);
-            return reduced_forces<false>(m, u, v, f, energies);
+              if (!scalar_loop_) return reduced_forces_batched<0>(m, u, v, f, energies);
+            return reduced_forces<0>(m, u, v, f, energies);
           case Formulation::AssumedStrain:
             if constexpr (kBatchedLoop<std::decay_t<decltype(m)>>)
-              if (!scalar_loop_) return reduced_forces_batched<true>(m, u, v, f, energies);
-            return reduced_forces<true>(m, u, v, f, energies);
+              if (!scalar_loop_) return reduced_forces_batched<1>(m, u, v, f, energies);
+            return reduced_forces<1>(m, u, v, f, energies);
+          case Formulation::OnePointFbar:
+            if constexpr (kBatchedLoop<std::decay_t<decltype(m)>>)
+              if (!scalar_loop_) return reduced_forces_batched<2>(m, u, v, f, energies);
+            return reduced_forces<2>(m, u, v, f, energies);
           case Formulation::Full:
             return full_forces(m, u, v, f, energies, false);
           case Formulation::Fbar:
@@ -1072,7 +1126,8 @@ void ElementBlock::element_fields(const double* u, double* stress6, double* ener
             W += w * mat.energy(F);
           };
           if (params_.formulation == Formulation::Reduced ||
-              params_.formulation == Formulation::AssumedStrain) {
+              params_.formulation == Formulation::AssumedStrain ||
+              params_.formulation == Formulation::OnePointFbar) {
             double B[24];
             unbatch(B0_, e, 24, B);
             double F[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};

@@ -16,8 +16,10 @@ namespace grip {
 
 /// Reduced: 1 point + Flanagan-Belytschko stiffness hourglass control (user coefficient);
 /// AssumedStrain: 1 point + co-rotational assumed-strain stabilisation from the material's
-/// current moduli (docs/theory.md section 3); Full: 2x2x2 Gauss; Fbar: 2x2x2 with F-bar.
-enum class Formulation { Reduced, Full, Fbar, AssumedStrain };
+/// current moduli (docs/theory.md section 3); OnePointFbar: the same with the hourglass energy
+/// of the mean-dilatation element (F-bar's stiffness on parallelepipeds); Full: 2x2x2 Gauss;
+/// Fbar: 2x2x2 with F-bar.
+enum class Formulation { Reduced, Full, Fbar, AssumedStrain, OnePointFbar };
 
 struct ElementParams {
   Formulation formulation = Formulation::Reduced;
@@ -99,10 +101,10 @@ class ElementBlock {
   static int batch_width();
 
  private:
-  template <bool kAssumedStrain, class Mat>
+  template <int kStab, class Mat>
   ElementStepResult reduced_forces(const Mat& m, const double* u, const double* v, double* f,
                                    bool energies) const;
-  template <bool kAssumedStrain, class Mat>
+  template <int kStab, class Mat>
   ElementStepResult reduced_forces_batched(const Mat& m, const double* u, const double* v,
                                            double* f, bool energies) const;
   template <class Mat>

@@ -58,6 +58,7 @@ ElementParams element_params(const Json& el, double density) {
   p.formulation = form == "reduced"          ? Formulation::Reduced
                   : form == "full"           ? Formulation::Full
                   : form == "assumed_strain" ? Formulation::AssumedStrain
+                  : form == "one_point_fbar" ? Formulation::OnePointFbar
                                              : Formulation::Fbar;
   p.density = density;
   p.hourglass_stiffness = el.at("hourglass_stiffness");

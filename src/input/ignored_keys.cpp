@@ -48,10 +48,14 @@ void material(const Json& m, const std::string& path, std::vector<std::string>& 
 }
 
 void element(const Json& e, const std::string& path, std::vector<std::string>& out) {
-  check_choice(
-      e, path, "formulation", "reduced", {"bulk_viscosity_linear", "bulk_viscosity_quadratic"},
-      {{"reduced", {"hourglass_stiffness"}}, {"full", {}}, {"fbar", {}}, {"assumed_strain", {}}},
-      out);
+  check_choice(e, path, "formulation", "reduced",
+               {"bulk_viscosity_linear", "bulk_viscosity_quadratic"},
+               {{"reduced", {"hourglass_stiffness"}},
+                {"full", {}},
+                {"fbar", {}},
+                {"assumed_strain", {}},
+                {"one_point_fbar", {}}},
+               out);
 }
 
 void contact_pair(const Json& c, const std::string& path, std::vector<std::string>& out) {

@@ -190,10 +190,13 @@ SchemaNode element_schema() {
                   "`assumed_strain`: 1-point with co-rotational assumed-strain stabilisation from "
                   "the material's current moduli (Belytschko-Bindeman ASQBI; no coefficient; "
                   "about 1.8 times reduced's cost; for sliding blocks on coarse meshes it "
-                  "matches fbar, see docs/formulations.md). The default stays `reduced`: "
-                  "assumed_strain misses two of its coarse-mesh accuracy targets "
-                  "(docs/verification.md).",
-                  {"reduced", "full", "fbar", "assumed_strain"}, "reduced"));
+                  "matches fbar, see docs/formulations.md); `one_point_fbar`: the same 1-point "
+                  "element with the hourglass energy of the mean-dilatation element (fbar's "
+                  "stiffness on parallelepipeds at assumed_strain's cost; stiffer than "
+                  "assumed_strain in bending, softer in confined compression: docs/theory.md "
+                  "section 3). The default stays `reduced` (docs/verification.md, "
+                  "docs/performance.md).",
+                  {"reduced", "full", "fbar", "assumed_strain", "one_point_fbar"}, "reduced"));
   e.add("hourglass_stiffness",
         real_node("reduced: Flanagan-Belytschko stiffness coefficient (as LS-DYNA's QM for "
                   "IHQ=4; 0.03-0.1 usual).",

@@ -120,8 +120,15 @@ TEST(ElementBatches, AssumedStrainMatchesTheScalarLoop) {
       compare(grip::Formulation::AssumedStrain, m, J, false);
 }
 
+TEST(ElementBatches, OnePointFbarMatchesTheScalarLoop) {
+  for (const auto& m : kMaterials)
+    for (double J : {1.01, 0.3, 3.0, 0.12, 6.0})
+      compare(grip::Formulation::OnePointFbar, m, J, false);
+}
+
 TEST(ElementBatches, InvertedElementAsTheScalarLoop) {
-  for (const auto form : {grip::Formulation::Reduced, grip::Formulation::AssumedStrain})
+  for (const auto form : {grip::Formulation::Reduced, grip::Formulation::AssumedStrain,
+                          grip::Formulation::OnePointFbar})
     for (const auto& m : kMaterials) compare(form, m, 1.01, true);
 }
 

@@ -46,6 +46,8 @@ const char* name(Formulation f) {
       return "full";
     case Formulation::Fbar:
       return "fbar";
+    case Formulation::OnePointFbar:
+      return "one_point_fbar";
     default:
       return "assumed_strain";
   }
@@ -192,41 +194,42 @@ TEST(AssumedStrain, HourglassForceIsTheEnergyGradient) {
     apply(Q, x, y);
     for (int i = 0; i < 3; ++i) u[3 * a + i] = y[i] - X[a][i];
   }
-  for (const grip::Material& mat : {grip::Material(grip::LinearElastic{3e6, 0.45}),
-                                    grip::Material(grip::NeoHookean{0.5e6, 50e6}),
-                                    grip::Material(grip::MooneyRivlin{0.4e6, 0.1e6, 500e6})}) {
-    const grip::ElementBlock as({{0, 1, 2, 3, 4, 5, 6, 7}}, x0.data(), mat,
-                                params(Formulation::AssumedStrain));
-    grip::ElementParams p0 = params(Formulation::Reduced);
-    p0.hourglass_stiffness = 0.0;
-    const grip::ElementBlock one({{0, 1, 2, 3, 4, 5, 6, 7}}, x0.data(), mat, p0);
-    std::vector<double> fa, f1;
-    double hg = 0, dummy = 0;
-    energy_of(as, u, &hg, &fa);
-    energy_of(one, u, &dummy, &f1);
-    double fmax = 0;
-    for (int k = 0; k < 24; ++k) fmax = std::max(fmax, std::abs(fa[k] - f1[k]));
-    ASSERT_GT(fmax, 0.0);
-    const double step = 1e-9;  // 1e-7 of 10 mm
-    double worst = 0;
-    for (int k = 0; k < 24; ++k) {
-      std::vector<double> up = u, um = u;
-      up[k] += step;
-      um[k] -= step;
-      double hp = 0, hm = 0;
-      energy_of(as, up, &hp);
-      energy_of(as, um, &hm);
-      const double dE = (hp - hm) / (2 * step);
-      // the block adds -dE/du into f
-      worst = std::max(worst, std::abs(-(fa[k] - f1[k]) - dE) / fmax);
+  for (Formulation form : {Formulation::AssumedStrain, Formulation::OnePointFbar})
+    for (const grip::Material& mat : {grip::Material(grip::LinearElastic{3e6, 0.45}),
+                                      grip::Material(grip::NeoHookean{0.5e6, 50e6}),
+                                      grip::Material(grip::MooneyRivlin{0.4e6, 0.1e6, 500e6})}) {
+      const grip::ElementBlock as({{0, 1, 2, 3, 4, 5, 6, 7}}, x0.data(), mat, params(form));
+      grip::ElementParams p0 = params(Formulation::Reduced);
+      p0.hourglass_stiffness = 0.0;
+      const grip::ElementBlock one({{0, 1, 2, 3, 4, 5, 6, 7}}, x0.data(), mat, p0);
+      std::vector<double> fa, f1;
+      double hg = 0, dummy = 0;
+      energy_of(as, u, &hg, &fa);
+      energy_of(one, u, &dummy, &f1);
+      double fmax = 0;
+      for (int k = 0; k < 24; ++k) fmax = std::max(fmax, std::abs(fa[k] - f1[k]));
+      ASSERT_GT(fmax, 0.0);
+      const double step = 1e-9;  // 1e-7 of 10 mm
+      double worst = 0;
+      for (int k = 0; k < 24; ++k) {
+        std::vector<double> up = u, um = u;
+        up[k] += step;
+        um[k] -= step;
+        double hp = 0, hm = 0;
+        energy_of(as, up, &hp);
+        energy_of(as, um, &hm);
+        const double dE = (hp - hm) / (2 * step);
+        // the block adds -dE/du into f
+        worst = std::max(worst, std::abs(-(fa[k] - f1[k]) - dE) / fmax);
+      }
+      std::printf("  hourglass energy %.4g J, max hourglass force %.4g N, FD mismatch %.3g\n", hg,
+                  fmax, worst);
+      EXPECT_LT(worst, 1e-6);
+      grip::test::record(
+          std::string("hourglass force vs -dE_hg/du, rotated distorted element, ") + name(form),
+          "max |f + dE/du| / max |f|", worst, 1e-6)
+          .note("central differences; includes the variation of R and G_t");
     }
-    std::printf("  hourglass energy %.4g J, max hourglass force %.4g N, FD mismatch %.3g\n", hg,
-                fmax, worst);
-    EXPECT_LT(worst, 1e-6);
-    grip::test::record("hourglass force vs -dE_hg/du, rotated distorted element, assumed_strain",
-                       "max |f + dE/du| / max |f|", worst, 1e-6)
-        .note("central differences; includes the variation of R and G_t");
-  }
 }
 
 // ---- 2. rigid rotation ---------------------------------------------------------------------
@@ -244,34 +247,35 @@ grip::Mesh distorted_mesh() {
 TEST(AssumedStrain, RigidRotationBy90DegreesIsStressFree) {
   const grip::Mesh m = distorted_mesh();
   const int n = m.num_nodes();
-  for (const grip::Material& mat : {grip::Material(grip::NeoHookean{0.5e6, 500e6}),
-                                    grip::Material(grip::MooneyRivlin{0.4e6, 0.1e6, 50e6})}) {
-    const grip::ElementBlock blk(m.hex, m.x0.data(), mat, params(Formulation::AssumedStrain));
-    // scale: forces and energy of a 1 % stretch along x
-    std::vector<double> u(3 * n, 0.0), f;
-    for (int a = 0; a < n; ++a) u[3 * a] = 0.01 * m.x0[3 * a];
-    const double e_ref = energy_of(blk, u, nullptr, &f);
-    double f_ref = 0;
-    for (double x : f) f_ref = std::max(f_ref, std::abs(x));
-    for (const auto& Q :
-         {rotation(M_PI / 2, 0, 0, 1), rotation(M_PI / 2, 1, 1, 1), rotation(M_PI / 2, 1, 0, 0)}) {
-      for (int a = 0; a < n; ++a) {
-        double y[3];
-        apply(Q, &m.x0[3 * a], y);
-        for (int i = 0; i < 3; ++i) u[3 * a + i] = y[i] - m.x0[3 * a + i];
+  for (Formulation form : {Formulation::AssumedStrain, Formulation::OnePointFbar})
+    for (const grip::Material& mat : {grip::Material(grip::NeoHookean{0.5e6, 500e6}),
+                                      grip::Material(grip::MooneyRivlin{0.4e6, 0.1e6, 50e6})}) {
+      const grip::ElementBlock blk(m.hex, m.x0.data(), mat, params(form));
+      // scale: forces and energy of a 1 % stretch along x
+      std::vector<double> u(3 * n, 0.0), f;
+      for (int a = 0; a < n; ++a) u[3 * a] = 0.01 * m.x0[3 * a];
+      const double e_ref = energy_of(blk, u, nullptr, &f);
+      double f_ref = 0;
+      for (double x : f) f_ref = std::max(f_ref, std::abs(x));
+      for (const auto& Q : {rotation(M_PI / 2, 0, 0, 1), rotation(M_PI / 2, 1, 1, 1),
+                            rotation(M_PI / 2, 1, 0, 0)}) {
+        for (int a = 0; a < n; ++a) {
+          double y[3];
+          apply(Q, &m.x0[3 * a], y);
+          for (int i = 0; i < 3; ++i) u[3 * a + i] = y[i] - m.x0[3 * a + i];
+        }
+        double hg = 0;
+        const double e = energy_of(blk, u, &hg, &f);
+        double fmax = 0;
+        for (double x : f) fmax = std::max(fmax, std::abs(x));
+        EXPECT_LT(fmax, 1e-10 * f_ref);
+        EXPECT_LT(std::abs(e), 1e-10 * e_ref);
+        EXPECT_LT(std::abs(hg), 1e-10 * e_ref);
+        grip::test::record(std::string("rigid rotation by 90 deg, distorted 2x2x2, ") + name(form),
+                           "max |f| / max |f| of a 1 % stretch", fmax / f_ref, 1e-10)
+            .note("rounding of the rotation");
       }
-      double hg = 0;
-      const double e = energy_of(blk, u, &hg, &f);
-      double fmax = 0;
-      for (double x : f) fmax = std::max(fmax, std::abs(x));
-      EXPECT_LT(fmax, 1e-10 * f_ref);
-      EXPECT_LT(std::abs(e), 1e-10 * e_ref);
-      EXPECT_LT(std::abs(hg), 1e-10 * e_ref);
-      grip::test::record("rigid rotation by 90 deg, distorted 2x2x2, assumed_strain",
-                         "max |f| / max |f| of a 1 % stretch", fmax / f_ref, 1e-10)
-          .note("rounding of the rotation");
     }
-  }
 }
 
 // ---- 3. objectivity of the stabilisation ---------------------------------------------------
@@ -298,7 +302,8 @@ TEST(AssumedStrain, StabilisationIsObjectiveUnderLargeRotation) {
       for (int m = 0; m < 4; ++m) s += 2e-4 * (1 + 0.3 * m + 0.7 * i) * h[m][a];
       u0[3 * a + i] = s;
     }
-  for (Formulation form : {Formulation::AssumedStrain, Formulation::Reduced}) {
+  for (Formulation form :
+       {Formulation::AssumedStrain, Formulation::OnePointFbar, Formulation::Reduced}) {
     for (const grip::Material& mat : {grip::Material(grip::NeoHookean{0.5e6, 50e6}),
                                       grip::Material(grip::MooneyRivlin{0.4e6, 0.1e6, 500e6})}) {
       const grip::ElementBlock blk({{0, 1, 2, 3, 4, 5, 6, 7}}, x0.data(), mat, params(form));
@@ -331,7 +336,7 @@ TEST(AssumedStrain, StabilisationIsObjectiveUnderLargeRotation) {
           std::string("objectivity, distorted element rotated 90 and 149 deg, ") + name(form);
       std::printf("  %s: hourglass share %.3g, energy change %.3g, force change %.3g\n", cs.c_str(),
                   hg0 / e0, worst_e, worst_f);
-      if (form == Formulation::AssumedStrain) {
+      if (form != Formulation::Reduced) {
         EXPECT_LT(worst_e, 1e-10);
         EXPECT_LT(worst_f, 1e-10);
         grip::test::record(cs, "energy after rotation / before - 1", worst_e, 1e-10);
@@ -342,6 +347,70 @@ TEST(AssumedStrain, StabilisationIsObjectiveUnderLargeRotation) {
             .note("isotropic FB stiffness: q = sum gamma_a x_a rotates with the body");
       }
     }
+  }
+}
+
+// ---- 4. one_point_fbar is B-bar on parallelepipeds ---------------------------------------------
+
+// The stabilisation of `one_point_fbar` is the hourglass energy of the mean-dilatation element
+// (docs/theory.md section 3), so on a parallelepiped its linear response is that of B-bar, which
+// is grip's `fbar` linearised (mean dilatation, 2x2x2 for the deviatoric part). One element,
+// box of 12 x 7 x 9 mm rotated in space, linear_elastic at nu = 0.3 and 0.4995, nodal
+// displacements that are the 12 hourglass patterns (the box's h_m times a different amplitude per
+// mode and component, rotated with the box) of 1e-8 strain: the centre strain is zero, so the
+// whole energy is the hourglass energy in both. Energy / fbar's energy - 1 and the forces' largest
+// difference / largest force. fbar's kinematics are nonlinear: its mean dilatation is quadratic
+// in the hourglass amplitude, so its pressure is (K/G) x strain of the shear stresses: 1e-5 of
+// the force at nu = 0.4995 (K/G = 1000), 1e-8 at nu = 0.3 (measured 9.0e-6 and 3.6e-8, and 100
+// times more at 100 times the strain: the difference is fbar's nonlinearity, not the element's);
+// bounds 1e-6 on the energy, 1e-4 on the forces. The check can fail: `assumed_strain` differs
+// from B-bar by 17 % and 59 % of the energy here (asserted above 5 %, recorded).
+TEST(OnePointFbar, IsBbarOnParallelepipeds) {
+  const auto Q0 = rotation(0.9, 0.3, -1.0, 0.6);
+  const double xi[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                           {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+  const double half[3] = {0.006, 0.0035, 0.0045};
+  std::vector<double> x0(24), u(24);
+  for (int n = 0; n < 8; ++n) {
+    double p[3], w[3] = {0, 0, 0};
+    for (int i = 0; i < 3; ++i) p[i] = half[i] * xi[n][i];
+    const double h[4] = {xi[n][0] * xi[n][1], xi[n][1] * xi[n][2], xi[n][2] * xi[n][0],
+                         xi[n][0] * xi[n][1] * xi[n][2]};
+    for (int i = 0; i < 3; ++i)
+      for (int m = 0; m < 4; ++m) w[i] += 5e-11 * (1 + 0.37 * m - 0.21 * i + 0.05 * m * i) * h[m];
+    apply(Q0, p, &x0[3 * n]);
+    apply(Q0, w, &u[3 * n]);
+  }
+  for (double nu : {0.3, 0.4995}) {
+    const grip::Material mat(grip::LinearElastic{2.6e6, nu});
+    auto run = [&](Formulation f, std::vector<double>& force) {
+      const grip::ElementBlock b({{0, 1, 2, 3, 4, 5, 6, 7}}, x0.data(), mat, params(f));
+      return energy_of(b, u, nullptr, &force);
+    };
+    std::vector<double> fo, fb, fa;
+    const double eo = run(Formulation::OnePointFbar, fo), eb = run(Formulation::Fbar, fb);
+    const double ea = run(Formulation::AssumedStrain, fa);
+    double fmax = 0, dmax = 0;
+    for (int k = 0; k < 24; ++k) {
+      fmax = std::max(fmax, std::abs(fb[k]));
+      dmax = std::max(dmax, std::abs(fo[k] - fb[k]));
+    }
+    const std::string cs = std::string("one element, rotated box, hourglass patterns, ") +
+                           (nu < 0.4 ? "nu = 0.3" : "nu = 0.4995");
+    std::printf("  %s: one_point_fbar / fbar energy - 1 = %.3g, force %.3g; assumed_strain %.3g\n",
+                cs.c_str(), eo / eb - 1, dmax / fmax, ea / eb - 1);
+    EXPECT_NEAR(eo / eb, 1.0, 1e-6) << cs;
+    EXPECT_LT(dmax, 1e-4 * fmax) << cs;
+    EXPECT_GT(std::abs(ea / eb - 1), 0.05) << cs;  // the check is not trivially met
+    grip::test::record(cs + ", one_point_fbar against fbar", "energy / fbar's - 1", eo / eb - 1,
+                       1e-6)
+        .note("strains 1e-8");
+    grip::test::record(cs + ", one_point_fbar against fbar", "max |f - f_fbar| / max |f_fbar|",
+                       dmax / fmax, 1e-4)
+        .note("fbar's pressure: (K/G) x strain");
+    grip::test::record(cs + ", assumed_strain against fbar", "energy / fbar's - 1", ea / eb - 1,
+                       NAN)
+        .info();
   }
 }
 

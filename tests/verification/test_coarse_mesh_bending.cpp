@@ -22,12 +22,14 @@
 //     thickness, Richardson at the observed order; assumed_strain 2-4-8 agrees to 0.2 %):
 //       linear_elastic nu = 0.3:  fbar 0.9594 0.9736 0.9806 (order 1.0) -> 0.9874 of Timoshenko
 //       neo_hookean K/G = 1000:   fbar 0.9011 0.9311 0.9444 (order 1.2) -> 0.955 of Timoshenko
-// Requirement (assumed_strain, 2 elements through the thickness): tip deflection within 5 % of
-// the Timoshenko beam, and for K/G = 1000 no volumetric locking (within 5 %): asserted with the
-// beam's clamp (measured: within 0.5 %, docs/verification.md). With the 3-D clamp at K/G = 1000
-// the coarse mesh misses the singular corner (-6.8 % of the converged 3-D solution; fbar
-// -5.7 %): not locking (full: 0.20 of Timoshenko); asserted as a regression bound (8 %). The
-// other formulations are recorded for the table of docs/verification.md, not asserted.
+// Requirement (assumed_strain and one_point_fbar, 2 elements through the thickness): tip
+// deflection within 5 % of the Timoshenko beam, and for K/G = 1000 no volumetric locking (within
+// 5 %): asserted with the beam's clamp (measured: assumed_strain within 0.5 %, one_point_fbar,
+// which has fbar's parasitic shear, within 2.9 %; docs/verification.md). With the 3-D clamp at
+// K/G = 1000 the coarse mesh misses the singular corner (assumed_strain -6.7 % of the converged
+// 3-D solution; fbar -5.6 %): not locking (full: 0.20 of Timoshenko); asserted for
+// assumed_strain as a regression bound (8 %). The other formulations are recorded for the table
+// of docs/verification.md, not asserted.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -200,7 +202,7 @@ Outcome cantilever(const Material& m, const std::string& form, double slendernes
 void beam_clamp_series(const Material& m) {
   for (double slenderness : {4.0, 10.0})
     for (int n : {1, 2})
-      for (const char* form : {"reduced", "assumed_strain", "full", "fbar"}) {
+      for (const char* form : {"reduced", "assumed_strain", "one_point_fbar", "full", "fbar"}) {
         const Outcome r = cantilever(m, form, slenderness, n, Clamp::beam);
         std::printf(
             "  beam clamp, %s, L/h = %g, %d through the thickness, %s: delta/delta_T = %.4f, "
@@ -209,7 +211,8 @@ void beam_clamp_series(const Material& m) {
         const std::string cs = std::string("cantilever L/h = ") + (slenderness == 4 ? "4" : "10") +
                                ", beam clamp, " + m.label + ", " + form;
         const std::string q = "tip deflection / Timoshenko - 1";
-        if (std::string(form) == "assumed_strain" && n == 2) {
+        const std::string fs = form;
+        if ((fs == "assumed_strain" || fs == "one_point_fbar") && n == 2) {
           EXPECT_LT(r.settled, 1e-6);  // static: the comparison is made at rest
           EXPECT_NEAR(r.ratio, 1.0, 0.05) << cs;
           grip::test::record(cs, q, r.ratio - 1, 0.05)
@@ -227,7 +230,7 @@ void beam_clamp_series(const Material& m) {
 // The 3-D clamp at L/h = 4, against its converged 3-D solution.
 void full_clamp_series(const Material& m) {
   for (int n : {1, 2})
-    for (const char* form : {"reduced", "assumed_strain", "full", "fbar"}) {
+    for (const char* form : {"reduced", "assumed_strain", "one_point_fbar", "full", "fbar"}) {
       const Outcome r = cantilever(m, form, 4.0, n, Clamp::full);
       std::printf(
           "  3-D clamp, %s, L/h = 4, %d through the thickness, %s: delta/delta_T = %.4f, "

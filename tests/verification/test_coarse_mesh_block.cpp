@@ -24,7 +24,9 @@
 // enhanced-strain elements (Simo-Rifai's 9 modes, Puso's 12) give the same -3.45 % on this
 // mesh (scripts/linear_hex_elements, linear: docs/theory.md section 3). The test asserts the
 // measured levels as regression bounds (4 % at 4^3, 2 % at 8^3) and records the 2 % target as
-// missed for docs/verification.md.
+// missed for docs/verification.md. one_point_fbar (the same 1-point element with the
+// mean-dilatation element's hourglass energy: B-bar's stiffness on these cubes) meets it:
+// -1.73 % at 4^3, -0.87 % at 8^3 (fbar -1.70 %, -0.87 %); the 2 % is asserted at both.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,7 +63,7 @@ grip::Json block_scene(const std::string& form, int n) {
 
 TEST(CoarseMeshBlock, BondedBlockUnderPressure) {
   for (int n : {4, 8})
-    for (const char* form : {"reduced", "assumed_strain", "full", "fbar"}) {
+    for (const char* form : {"reduced", "assumed_strain", "one_point_fbar", "full", "fbar"}) {
       grip::RunOptions o;
       o.write_files = false;
       const grip::RunResult res = grip::run_scene(grip::resolve_scene(block_scene(form, n)), o);
@@ -80,6 +82,12 @@ TEST(CoarseMeshBlock, BondedBlockUnderPressure) {
         grip::test::record(cs, "u_c / converged - 1", uc / kConverged - 1, 0.02)
             .level("cells per edge", n)
             .note(n == 4 ? "target 2 % at 4^3: not met" : "asserted: 2 % at 8^3");
+      } else if (std::string(form) == "one_point_fbar") {
+        // the required 2 % at 4^3 (measured -1.73 %; -0.87 % at 8^3)
+        EXPECT_NEAR(uc / kConverged, 1.0, 0.02);
+        grip::test::record(cs, "u_c / converged - 1", uc / kConverged - 1, 0.02)
+            .level("cells per edge", n)
+            .note(n == 4 ? "the required 2 % at 4^3" : "");
       } else {
         grip::test::record(cs, "u_c / converged - 1", uc / kConverged - 1, NAN)
             .info()

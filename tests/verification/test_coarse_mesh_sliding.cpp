@@ -128,7 +128,7 @@ TEST(CoarseMeshSliding, SlidingBlockAgainstFbar) {
   EXPECT_NEAR(ref.normal_force, 120.0, 0.6);
   EXPECT_NEAR(sum_ref, ref.normal_force, 0.005 * ref.normal_force);
   EXPECT_GE(in_contact(ref.node_force), 60);
-  for (const char* form : {"fbar", "assumed_strain", "reduced", "full"}) {
+  for (const char* form : {"fbar", "assumed_strain", "one_point_fbar", "reduced", "full"}) {
     const std::string fs = form;
     const Sliding s = fs == "fbar" ? ref : run_sliding(fs);
     ASSERT_EQ(s.node_force.size(), ref.node_force.size());
@@ -138,7 +138,7 @@ TEST(CoarseMeshSliding, SlidingBlockAgainstFbar) {
         "%d nodes in contact, hourglass share %.3g, %.1f s\n",
         form, s.mu_eff, 100 * dmu, rms, in_contact(s.node_force), s.hourglass_share, s.wall);
     const std::string cs = "sliding block 8 x 8 x 4, " + fs;
-    if (fs == "assumed_strain") {
+    if (fs == "assumed_strain" || fs == "one_point_fbar") {
       // 0.5 %: fbar's own mean over the window is 0.22 % low (the relaxation above)
       EXPECT_LE(std::abs(dmu), 0.005);
       EXPECT_LE(rms, 0.08);

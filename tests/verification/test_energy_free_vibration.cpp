@@ -121,7 +121,7 @@ void check_free_vibration(const std::string& formulation, const std::string& lab
   for (const auto& r : res.history)
     if (r[it] > kRamp) kmax = std::max(kmax, r[iK]);
   EXPECT_GT(kmax, 0.2 * last[iW]);
-  if (formulation == "assumed_strain") {
+  if (formulation == "assumed_strain" || formulation == "one_point_fbar") {
     // the stabilisation is engaged: its energy is reported and not negligible
     double hg_max = 0;
     const int iH = res.column("hourglass_energy");
@@ -141,6 +141,12 @@ TEST(EnergyFreeVibration, UndampedLoadedBlockConservesEnergy) {
 // the element (held fixed in the force), so the energy balance checks both; same 0.5 %.
 TEST(EnergyFreeVibration, AssumedStrainBlockConservesEnergy) {
   check_free_vibration("assumed_strain", ", assumed_strain");
+}
+
+// The same block with one_point_fbar: the co-rotational stabilisation of assumed_strain with the
+// mean-dilatation element's hourglass energy; same 0.5 %.
+TEST(EnergyFreeVibration, OnePointFbarBlockConservesEnergy) {
+  check_free_vibration("one_point_fbar", ", one_point_fbar");
 }
 
 }  // namespace

@@ -12,8 +12,8 @@
 #include <filesystem>
 
 #include "app/simulation.hpp"
-#include "tests/support/record.hpp"
 #include "tests/support/fields_reader.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 

@@ -70,8 +70,7 @@ TEST(HourglassBending, HourglassEnergyIsSmallShareOfBendingEnergy) {
   // 5 %: the required bound (measured 2.9 %)
   EXPECT_LT(hg / ie, 0.05);
   const char* hb = "hourglass energy in bending, 20 x 2 x 2 reduced beam";
-  grip::test::record(hb, "hourglass / internal energy", hg / ie, 0.05)
-      .note("the required bound");
+  grip::test::record(hb, "hourglass / internal energy", hg / ie, 0.05).note("the required bound");
   grip::test::record(hb, "|tip force| / Euler-Bernoulli", std::abs(R) / F_eb, NAN)
       .info()
       .note("2 elements through the thickness");

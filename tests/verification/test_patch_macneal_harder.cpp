@@ -49,6 +49,7 @@ const char* form_name(grip::Formulation f) {
   return f == grip::Formulation::Reduced         ? "reduced"
          : f == grip::Formulation::Full          ? "full"
          : f == grip::Formulation::AssumedStrain ? "assumed_strain"
+         : f == grip::Formulation::OnePointFbar  ? "one_point_fbar"
                                                  : "fbar";
 }
 
@@ -255,7 +256,7 @@ TEST(MacNealHarder, AffineMeshInteriorEquilibriumAllFormulations) {
   for (const char* s : {"bottom", "top", "sides"})
     for (int i : mesh.node_sets.at(s)) boundary[i] = true;
   for (auto form : {grip::Formulation::Reduced, grip::Formulation::Full, grip::Formulation::Fbar,
-                    grip::Formulation::AssumedStrain}) {
+                    grip::Formulation::AssumedStrain, grip::Formulation::OnePointFbar}) {
     grip::ElementParams p;
     p.formulation = form;
     const grip::ElementBlock block(mesh.hex, mesh.x0.data(), grip::LinearElastic{kE, kNu}, p);
@@ -287,7 +288,8 @@ TEST(MacNealHarder, AffineMeshInteriorEquilibriumAllFormulations) {
 INSTANTIATE_TEST_SUITE_P(Hex8, Formulations,
                          ::testing::Values(grip::Formulation::Reduced, grip::Formulation::Full,
                                            grip::Formulation::Fbar,
-                                           grip::Formulation::AssumedStrain),
+                                           grip::Formulation::AssumedStrain,
+                                           grip::Formulation::OnePointFbar),
                          [](const auto& param_info) {
                            switch (param_info.param) {
                              case grip::Formulation::Reduced:
@@ -296,6 +298,8 @@ INSTANTIATE_TEST_SUITE_P(Hex8, Formulations,
                                return std::string("Full");
                              case grip::Formulation::AssumedStrain:
                                return std::string("AssumedStrain");
+                             case grip::Formulation::OnePointFbar:
+                               return std::string("OnePointFbar");
                              default:
                                return std::string("Fbar");
                            }

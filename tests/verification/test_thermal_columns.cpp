@@ -298,9 +298,8 @@ TEST(ThermalColumns, StiffColumnWithBdf) {
   grip::test::record(stiff, "RHS evaluations", double(st.rhs_evals), NAN).info();
   grip::test::record(stiff, "Jacobian evaluations", double(st.jac_evals), NAN).info();
   grip::test::record(stiff, "CVODE wall time", wall, NAN).info().unit("s");
-  grip::test::record(stiff, "stiffness ratio", (4 * kappa / (dz0 * dz0)) /
-                                                   (kappa * std::pow(M_PI / (2 * D), 2)),
-                     NAN)
+  grip::test::record(stiff, "stiffness ratio",
+                     (4 * kappa / (dz0 * dz0)) / (kappa * std::pow(M_PI / (2 * D), 2)), NAN)
       .info();
   grip::test::record(stiff, "explicit Euler step bound rho c dz_0^2 / (2k)", dt_explicit, NAN)
       .info()

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "app/simulation.hpp"
-#include "tests/support/record.hpp"
 #include "common/error.hpp"
+#include "tests/support/record.hpp"
 
 namespace {
 
@@ -45,8 +45,8 @@ TEST(UniaxialPressure, StaticStrainAndReaction) {
   // work of the load = strain energy + dissipated energy (balance to 0.5%)
   EXPECT_LT(r.final_value("energy_error"), 5e-3);
   const char* up = "uniaxial stress under a follower pressure";
-  grip::test::record(up, "base reaction / (p A) - 1", r.final_value("reaction_base_z") / (p * A) - 1,
-                     5e-3)
+  grip::test::record(up, "base reaction / (p A) - 1",
+                     r.final_value("reaction_base_z") / (p * A) - 1, 5e-3)
       .note("transient decayed to e^-15, linear kinematics at 1e-3");
   grip::test::record(up, "strain energy / (V p^2/2E) - 1", r.final_value("strain_energy") / W - 1,
                      5e-3);
