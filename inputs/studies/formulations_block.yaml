@@ -1,4 +1,4 @@
-# What it shows: error against run time of the four hex8 formulations on the compressed bonded
+# What it shows: error against run time of the five hex8 formulations on the compressed bonded
 # block (inputs/verification/bonded_block.yaml: 10 mm neo-Hookean cube, 0.05 MPa follower
 # pressure, damped to rest by 4 ms) on 2^3, 4^3, 8^3 and 16^3 cells, one refinement series per
 # formulation. Quantity: the compliance displacement u_c = 2 W / (p A) at the end, W the
@@ -14,9 +14,11 @@ study:
     scene.mesh.cells: [[2,2,2], [4,4,4], [8,8,8], [16,16,16],
                        [2,2,2], [4,4,4], [8,8,8], [16,16,16],
                        [2,2,2], [4,4,4], [8,8,8], [16,16,16],
+                       [2,2,2], [4,4,4], [8,8,8], [16,16,16],
                        [2,2,2], [4,4,4], [8,8,8], [16,16,16]]
     scene.element.formulation: [reduced, reduced, reduced, reduced,
                                 assumed_strain, assumed_strain, assumed_strain, assumed_strain,
+                                one_point_fbar, one_point_fbar, one_point_fbar, one_point_fbar,
                                 full, full, full, full,
                                 fbar, fbar, fbar, fbar]
   series: scene.element.formulation   # one refinement series (and one curve) per formulation

@@ -3,10 +3,11 @@
   - the bonded block on 4^3 cells: eas9, eas12 (Puso's enhanced modes) and asqbi give the same
     compliance to 1e-4 (the equivalence of docs/theory.md on boxes), and the element errors
     stated in docs/theory.md (asqbi -3.45 %, bbar -1.66 %, full -23.3 %, asmd -0.99 %, to
-    0.05 %);
+    0.05 %), and opf (one_point_fbar linearised) equals bbar to the printed digits;
   - the same block in grip (inputs/verification/bonded_block.yaml with a linear_elastic rubber of
     the same G and K and a pressure of 500 Pa, small enough that the geometric nonlinearity is
-    below 1e-4): grip's assumed_strain and fbar give the script's asqbi and bbar to 1e-3 (the
+    below 1e-4): grip's assumed_strain, fbar and one_point_fbar give the script's asqbi, bbar
+    and opf to 1e-3 (the
     dynamic run settles to KE/IE below 1e-6, which bounds the difference of a static answer);
   - the cantilever with the beam's clamp, 2 elements through the thickness: asqbi within 1 %
     of Timoshenko for nu = 0.3 and K/G = 1000, L/h = 4 and 10 (test_coarse_mesh_bending's
@@ -32,9 +33,11 @@ for line in r.stdout.splitlines()[1:]:
     f = line.split()
     if len(f) == 4:
         uc[f[0]], err[f[0]] = float(f[2]), float(f[3])
-check(set(uc) == {"full", "bbar", "eas9", "eas12", "asqbi", "asmd"},
-      f"block: all six elements ({sorted(uc)})")
-if len(uc) == 6:
+check(set(uc) == {"full", "bbar", "eas9", "eas12", "asqbi", "asmd", "opf"},
+      f"block: all seven elements ({sorted(uc)})")
+if len(uc) == 7:
+    d = abs(uc["opf"] / uc["bbar"] - 1)
+    check(d < 1e-6, f"block: opf (one_point_fbar linearised) = bbar to 1e-6 (printed digits: {d:.1e})")
     for k in ("eas9", "eas12"):
         d = abs(uc[k] / uc["asqbi"] - 1)
         check(d < 1e-4, f"block: {k} = asqbi to 1e-4 (difference {d:.2e})")
@@ -52,7 +55,7 @@ text = text.replace("model: neo_hookean", "model: linear_elastic").replace(
     "value: 0.05e6", f"value: {p!r}")
 with open(scene, "w") as fh:
     fh.write(text)
-for form, kind in (("assumed_strain", "asqbi"), ("fbar", "bbar")):
+for form, kind in (("assumed_strain", "asqbi"), ("fbar", "bbar"), ("one_point_fbar", "opf")):
     out = os.path.join(hn.elsewhere, "out_" + form)
     r = hn.sh([grip, "run", scene, "-o", out, "--set", f"scene.element.formulation={form}"])
     check(r.returncode == 0, f"grip {form}: exit 0 (got {r.returncode}: {r.stderr.strip()[-200:]})")

@@ -108,7 +108,8 @@ double bending_ratio(Formulation form, const grip::Material& mat, double E, doub
   const double total = energy_of(blk, u, &hg);
   // neo-Hookean at F = I to rounding: its W(F) is rounding noise (C10 1e-16 against an energy
   // density G 1e-18), so the 1-point formulations are compared by their hourglass energy
-  const bool one_point = form == Formulation::Reduced || form == Formulation::AssumedStrain;
+  const bool one_point = form == Formulation::Reduced || form == Formulation::AssumedStrain ||
+                         form == Formulation::OnePointFbar;
   return (std::holds_alternative<grip::NeoHookean>(mat) && one_point ? hg : total) / exact;
 }
 
@@ -143,7 +144,8 @@ TEST(AssumedStrain, PureBendingEnergyIsExact) {
               .level("element aspect ratio", aspect)
               .note("nodal values of the exact field, element rotated");
       }
-      for (Formulation f : {Formulation::Reduced, Formulation::Full, Formulation::Fbar}) {
+      for (Formulation f : {Formulation::Reduced, Formulation::Full, Formulation::Fbar,
+                            Formulation::OnePointFbar}) {
         const double r = bending_ratio(f, mat, E, cs.nu, a, b, c, Q0, kappa);
         grip::test::record(std::string("pure bending of one element, ") + cs.what,
                            std::string(name(f)) + " energy / exact", r, NAN)
