@@ -194,8 +194,9 @@ SchemaNode element_schema() {
                   "element with the hourglass energy of the mean-dilatation element (fbar's "
                   "stiffness on parallelepipeds at assumed_strain's cost; stiffer than "
                   "assumed_strain in bending, softer in confined compression: docs/theory.md "
-                  "section 3). The default stays `reduced` (docs/verification.md, "
-                  "docs/performance.md).",
+                  "section 3; it meets the coarse-mesh accuracy targets of "
+                  "docs/verification.md). The default stays `reduced`: the one-point "
+                  "stabilised elements cost 1.6-1.85 times as much (docs/performance.md).",
                   {"reduced", "full", "fbar", "assumed_strain", "one_point_fbar"}, "reduced"));
   e.add("hourglass_stiffness",
         real_node("reduced: Flanagan-Belytschko stiffness coefficient (as LS-DYNA's QM for "
