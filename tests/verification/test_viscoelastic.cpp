@@ -94,12 +94,15 @@ const char* name(grip::Formulation f) {
       return "fbar";
     case grip::Formulation::AssumedStrain:
       return "assumed_strain";
+    case grip::Formulation::OnePointFbar:
+      return "one_point_fbar";
   }
   return "";
 }
 
 constexpr grip::Formulation kForms[] = {grip::Formulation::Reduced, grip::Formulation::Full,
-                                        grip::Formulation::Fbar, grip::Formulation::AssumedStrain};
+                                        grip::Formulation::Fbar, grip::Formulation::AssumedStrain,
+                                        grip::Formulation::OnePointFbar};
 
 // (a) Stress relaxation after a linear ramp to gamma0 over t_r = 1e-5 s (1 % of the shortest
 // tau). The exact response of the linear model to that ramp, for t >= t_r:
