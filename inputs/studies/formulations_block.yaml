@@ -5,8 +5,8 @@
 # internal energy (strain + hourglass), p = 0.05 MPa, A = 1e-4 m^2, so scale = 2 / (p A) = 0.4
 # m/J. Reference: its converged value 1.5495e-4 m, first-order Richardson extrapolation of fbar
 # on 16^3 and 32^3 (observed order 0.99 from 8^3-16^3-32^3). docs/formulations.md has the table.
-# Run: build/grip study inputs/studies/formulations_block.yaml   (about 5 minutes on one core: the
-# 16^3 runs)
+# Run: build/grip study inputs/studies/formulations_block.yaml   (about 20 s on one core, most of
+# it the 16^3 runs of full and fbar)
 study:
   title: Bonded block in compression, hex8 formulations
   scene: ../verification/bonded_block.yaml

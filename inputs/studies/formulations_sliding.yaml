@@ -4,8 +4,8 @@
 # 8 x 8 x 4 and 16 x 16 x 8 cells, one refinement series per formulation. Quantity: mu_eff, the
 # mean over 45-60 ms (every contact node slides from about 31 ms on), against mu = 0.6, its
 # value when every contact node slides with mu N. docs/formulations.md has the table.
-# Run: build/grip study inputs/studies/formulations_sliding.yaml   (about 6 minutes on one core:
-# the 16 x 16 x 8 runs)
+# Run: build/grip study inputs/studies/formulations_sliding.yaml   (about 4 minutes on one core,
+# most of it the 16 x 16 x 8 runs)
 study:
   title: Sliding block, hex8 formulations
   scene: ../examples/block_slide.yaml
