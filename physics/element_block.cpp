@@ -249,9 +249,29 @@ void ElementBlock::release_setup_data() {
 
 namespace {
 
+// The stabilisation of the one-point loops (their template parameter kStab): `reduced`'s
+// Flanagan-Belytschko stiffness, `assumed_strain`'s ASQBI energy, `one_point_fbar`'s
+// mean-dilatation energy.
+constexpr int kFlanaganBelytschko = 0, kAsqbi = 1, kMeanDilatation = 2;
+
 // Row of kH of the hourglass mode that does not depend on xi_m (m = 0, 1, 2): eta*zeta,
 // zeta*xi, xi*eta; row 3 is xi*eta*zeta.
 constexpr int kModeWithout[3] = {1, 2, 0};
+
+// The strains linear in xi_l that both stabilisations below read from the amplitudes ql (element
+// axes), with k, j the other two directions: the bending modes' normal strains
+// e_kk = ql_(xi_k xi_l),k / a_k and e_jj = ql_(xi_j xi_l),j / a_j, and the twist g = 2 e_kj;
+// mk and mj are the rows of the modes xi_j xi_l and xi_k xi_l.
+struct LinearGroup {
+  int k, j, mk, mj;
+  double ekk, ejj, g;
+};
+inline LinearGroup linear_group(const double (*ql)[3], const double* ia, int l) {
+  const int k = (l + 1) % 3, j = (l + 2) % 3;
+  const int mk = kModeWithout[k], mj = kModeWithout[j];
+  return {
+      k, j, mk, mj, ql[mj][k] * ia[k], ql[mk][j] * ia[j], ql[mk][k] * ia[j] + ql[mj][j] * ia[k]};
+}
 
 // Assumed-strain stabilisation (docs/theory.md section 3). ql[4][3]: the hourglass amplitudes
 // in the element axes, ia: 1/a_k, V: volume, mu, lam: current Lame moduli, nub = nu/(1-nu).
@@ -262,14 +282,11 @@ inline double assumed_strain_hourglass(const double (*ql)[3], const double* ia, 
   const double c = V / 3.0;  // integral of xi_l^2 dV
   for (int m = 0; m < 4; ++m) Ql[m][0] = Ql[m][1] = Ql[m][2] = 0.0;
   for (int l = 0; l < 3; ++l) {
-    const int k = (l + 1) % 3, j = (l + 2) % 3;
-    const int mk = kModeWithout[k], mj = kModeWithout[j];
     // strain linear in xi_l: normal terms of the two bending modes, the Poisson term
     // e_ll = -nub (e_kk + e_jj) (no e_ll from the nodes), the shear g = 2 e_kj of the twist
     // modes; the shears e_kl, e_jl (parasitic in bending) are left out
-    const double ekk = ql[mj][k] * ia[k], ejj = ql[mk][j] * ia[j];
+    const auto [k, j, mk, mj, ekk, ejj, g] = linear_group(ql, ia, l);
     const double ell = -nub * (ekk + ejj);
-    const double g = ql[mk][k] * ia[j] + ql[mj][j] * ia[k];
     const double tr = ekk + ejj + ell;
     const double skk = lam * tr + 2 * mu * ekk, sjj = lam * tr + 2 * mu * ejj,
                  sll = lam * tr + 2 * mu * ell;
@@ -303,10 +320,7 @@ inline double mean_dilatation_hourglass(const double (*ql)[3], const double* ia,
   const double c = V / 3.0;  // integral of xi_l^2 dV
   for (int m = 0; m < 4; ++m) Ql[m][0] = Ql[m][1] = Ql[m][2] = 0.0;
   for (int l = 0; l < 3; ++l) {
-    const int k = (l + 1) % 3, j = (l + 2) % 3;
-    const int mk = kModeWithout[k], mj = kModeWithout[j];
-    const double ekk = ql[mj][k] * ia[k], ejj = ql[mk][j] * ia[j];
-    const double g = ql[mk][k] * ia[j] + ql[mj][j] * ia[k];
+    const auto [k, j, mk, mj, ekk, ejj, g] = linear_group(ql, ia, l);
     const double glk = ql[mj][l] * ia[k], glj = ql[mk][l] * ia[j];
     const double tr3 = (ekk + ejj) / 3.0;
     // mu |dev e|^2 = mu [(ekk - tr3)^2 + (ejj - tr3)^2 + tr3^2 + (g^2 + glk^2 + glj^2) / 2]
@@ -402,7 +416,7 @@ inline void inv_cbrt_batch(const double* x, double* y) {
 template <int kStab, class Mat>
 ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, const double* v,
                                                double* f, bool energies) const {
-  constexpr bool kAssumedStrain = kStab > 0;  // 1: ASQBI, 2: mean dilatation (kStab)
+  constexpr bool kAssumedStrain = kStab != kFlanaganBelytschko;  // co-rotational stabilisation
   ElementStepResult r;
   const double b1 = params_.bv_linear, b2 = params_.bv_quadratic;
   const int ne = num_elements();
@@ -486,7 +500,7 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
       // material (lambda / mu and nubar fixed), G_t the current shear modulus
       double dG[9];
       const double G = mat.shear_tangent(F, C, J, Jm23, dG);
-      const double Ehat = kStab == 2
+      const double Ehat = kStab == kMeanDilatation
                               ? mean_dilatation_hourglass(ql, fr + 9, V, Ql)
                               : assumed_strain_hourglass(ql, fr + 9, V, 1.0, lam_mu_, nubar_, Ql);
       ehg = G * Ehat;
@@ -568,7 +582,7 @@ template <int kStab, class Mat>
 ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const double* u,
                                                        const double* v, double* f,
                                                        bool energies) const {
-  constexpr bool kAssumedStrain = kStab > 0;  // 1: ASQBI, 2: mean dilatation (kStab)
+  constexpr bool kAssumedStrain = kStab != kFlanaganBelytschko;  // co-rotational stabilisation
   ElementStepResult r;
   const double b1 = params_.bv_linear, b2 = params_.bv_quadratic;
   const double lam_mu = lam_mu_, nubar = nubar_;
@@ -760,8 +774,9 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
         double dG[9];
         const double G = mat.shear_tangent(Fl, Cl, J[l], Jm23[l], dG);
         const double Ehat =
-            kStab == 2 ? mean_dilatation_hourglass(ql, fr + 9, V[l], Ql)
-                       : assumed_strain_hourglass(ql, fr + 9, V[l], 1.0, lam_mu, nubar, Ql);
+            kStab == kMeanDilatation
+                ? mean_dilatation_hourglass(ql, fr + 9, V[l], Ql)
+                : assumed_strain_hourglass(ql, fr + 9, V[l], 1.0, lam_mu, nubar, Ql);
         ehg[l] = G * Ehat;
         for (int m = 0; m < 4; ++m)
           for (int k = 0; k < 3; ++k) Ql[m][k] *= G;
@@ -1037,11 +1052,11 @@ ElementStepResult ElementBlock::internal_forces(const double* u, const double* v
           const Viscoelastic<M> vm{m, prony_, ve_state_.data(), dt, G0_};
           switch (params_.formulation) {
             case Formulation::Reduced:
-              return reduced_forces<0>(vm, u, v, f, energies);
+              return reduced_forces<kFlanaganBelytschko>(vm, u, v, f, energies);
             case Formulation::AssumedStrain:
-              return reduced_forces<1>(vm, u, v, f, energies);
+              return reduced_forces<kAsqbi>(vm, u, v, f, energies);
             case Formulation::OnePointFbar:
-              return reduced_forces<2>(vm, u, v, f, energies);
+              return reduced_forces<kMeanDilatation>(vm, u, v, f, energies);
             case Formulation::Full:
               return full_forces(vm, u, v, f, energies, false);
             case Formulation::Fbar:
@@ -1062,16 +1077,18 @@ ElementStepResult ElementBlock::internal_forces(const double* u, const double* v
         switch (params_.formulation) {
           case Formulation::Reduced:
             if constexpr (kBatchedLoop<std::decay_t<decltype(m)>>)
-              if (!scalar_loop_) return reduced_forces_batched<0>(m, u, v, f, energies);
-            return reduced_forces<0>(m, u, v, f, energies);
+              if (!scalar_loop_)
+                return reduced_forces_batched<kFlanaganBelytschko>(m, u, v, f, energies);
+            return reduced_forces<kFlanaganBelytschko>(m, u, v, f, energies);
           case Formulation::AssumedStrain:
             if constexpr (kBatchedLoop<std::decay_t<decltype(m)>>)
-              if (!scalar_loop_) return reduced_forces_batched<1>(m, u, v, f, energies);
-            return reduced_forces<1>(m, u, v, f, energies);
+              if (!scalar_loop_) return reduced_forces_batched<kAsqbi>(m, u, v, f, energies);
+            return reduced_forces<kAsqbi>(m, u, v, f, energies);
           case Formulation::OnePointFbar:
             if constexpr (kBatchedLoop<std::decay_t<decltype(m)>>)
-              if (!scalar_loop_) return reduced_forces_batched<2>(m, u, v, f, energies);
-            return reduced_forces<2>(m, u, v, f, energies);
+              if (!scalar_loop_)
+                return reduced_forces_batched<kMeanDilatation>(m, u, v, f, energies);
+            return reduced_forces<kMeanDilatation>(m, u, v, f, energies);
           case Formulation::Full:
             return full_forces(m, u, v, f, energies, false);
           case Formulation::Fbar:
