@@ -25,12 +25,36 @@ constexpr double kH[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
                              {1, -1, -1, 1, -1, 1, 1, -1},
                              {-1, 1, -1, 1, 1, -1, 1, -1}};
 
-// The Flanagan-Belytschko hourglass shape vector gamma_ma = (h_ma - hx_m . B_a) / 8 from
-// hx_m = sum_b h_mb X_b and the element's B_a, formed in each step from the stored hx and B0
-// (12 values per element instead of gamma's 32): one expression for the scalar and the
-// batched loops, so that they round alike.
-inline double gamma_vector(int m, int a, const double hx[3], const double Ba[3]) {
-  return (kH[m][a] - hx[0] * Ba[0] - hx[1] * Ba[1] - hx[2] * Ba[2]) * 0.125;
+// The Flanagan-Belytschko hourglass shape vectors gamma_ma = (h_ma - hx_m . B_a) / 8, with
+// hx_m = sum_b h_mb X_b, are never formed: since sum_a B_a u_a^T = (F - I)^T,
+//   q_m = sum_a gamma_ma u_a = (sum_a h_ma u_a - (F - I) hx_m) / 8,
+// and the nodal forces of mode forces H_m,
+//   sum_m gamma_ma H_m = sum_m h_ma H_m / 8 - S B_a,  S = sum_m H_m hx_m^T / 8,
+// whose second term is a stress on B (added to the first Piola-Kirchhoff stress). The sums
+// with the +-1 base vectors h_m are additions only: mode_sums and mode_forces, one function
+// each for the scalar and the batched loops, so that they round alike.
+//
+// mode_sums: h[m] = sum_a h_ma s[a] for the four rows of kH (18 additions).
+inline void mode_sums(const double* s, double* h) {
+  const double d01 = s[0] - s[1], d23 = s[2] - s[3], d45 = s[4] - s[5], d67 = s[6] - s[7];
+  const double p01 = s[0] + s[1], p23 = s[2] + s[3], p45 = s[4] + s[5], p67 = s[6] + s[7];
+  const double a = d01 + d67, b = d23 + d45;
+  h[0] = a + b;
+  h[1] = (p01 + p67) - (p23 + p45);
+  h[2] = a - b;
+  h[3] = (d45 + d67) - (d01 + d23);
+}
+// mode_forces: out[a] = sum_m h_ma H[m] (the transpose of mode_sums, 12 additions).
+inline void mode_forces(const double* H, double* out) {
+  const double a = H[0] + H[2], b = H[0] - H[2], c = H[1] + H[3], d = H[1] - H[3];
+  out[0] = a + d;
+  out[1] = c - a;
+  out[2] = b - c;
+  out[3] = -b - d;
+  out[4] = b - d;
+  out[5] = -b - c;
+  out[6] = a + c;
+  out[7] = d - a;
 }
 
 struct GaussTables {
@@ -203,9 +227,10 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
     const double dc = t3::det(Jc);
     for (int k = 0; k < 9; ++k) Mc_[bat(e, k, 9)] = Cc[k] / dc;
     if (reduced) {
-      // gamma_ia = (h_ia - (sum_b h_ib X_b) . B_a) / 8 (gamma_vectors): orthogonal to every
-      // linear field, so the hourglass force vanishes for rigid motion and homogeneous strain
-      // (patch test). Stored: sum_b h_ib X_b (12 values, not gamma's 32); the loops form gamma.
+      // gamma_ia = (h_ia - (sum_b h_ib X_b) . B_a) / 8: orthogonal to every linear field, so the
+      // hourglass force vanishes for rigid motion and homogeneous strain (patch test). Stored:
+      // sum_b h_ib X_b (12 values, not gamma's 32); the loops use it through mode_sums and
+      // mode_forces.
       for (int i = 0; i < 4; ++i) {
         double hx[3] = {};
         for (int b = 0; b < 8; ++b)
@@ -422,22 +447,31 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
   const int ne = num_elements();
   for (int e = 0; e < ne; ++e) {
     const auto& c = conn_[e];
-    double B[24], hx[12], g[32], Mc[9];
+    double B[24], hx[12], Mc[9];
     unbatch(B0_, e, 24, B);
     unbatch(hx_, e, 12, hx);
-    for (int m = 0; m < 4; ++m)
-      for (int a = 0; a < 8; ++a) g[8 * m + a] = gamma_vector(m, a, &hx[3 * m], &B[3 * a]);
     unbatch(Mc_, e, 9, Mc);
     double ue[8][3], ve[8][3];
     gather(c, u, ue);
     gather(c, v, ve);
-    double F[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, Fd[9] = {};
+    double H[9] = {}, Fd[9] = {}, F[9];  // H = grad u = F - I
     for (int a = 0; a < 8; ++a)
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
-          F[3 * i + j] += ue[a][i] * B[3 * a + j];
+          H[3 * i + j] += ue[a][i] * B[3 * a + j];
           Fd[3 * i + j] += ve[a][i] * B[3 * a + j];
         }
+    for (int k = 0; k < 9; ++k) F[k] = (k % 4 == 0 ? 1.0 : 0.0) + H[k];
+    // hourglass amplitudes q_m = sum_a gamma_ma u_a = (sum_a h_ma u_a - H hx_m) / 8
+    double qa[4][3];
+    for (int i = 0; i < 3; ++i) {
+      double s[8], hu[4];
+      for (int a = 0; a < 8; ++a) s[a] = ue[a][i];
+      mode_sums(s, hu);
+      for (int m = 0; m < 4; ++m)
+        qa[m][i] = 0.125 * (hu[m] - (H[3 * i] * hx[3 * m] + H[3 * i + 1] * hx[3 * m + 1] +
+                                     H[3 * i + 2] * hx[3 * m + 2]));
+    }
     double C[9];
     t3::cof(F, C);
     const double J = F[0] * C[0] + F[1] * C[1] + F[2] * C[2];
@@ -478,24 +512,18 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
     r.viscous_power += q * trD * J * V0_[e];
     const double V = V0_[e];
     for (int k = 0; k < 9; ++k) P[k] = V * (P[k] + q * C[k]);  // J sigma_bv F^-T = q cof(F)
-    double fe[8][3];
-    for (int a = 0; a < 8; ++a)
-      for (int i = 0; i < 3; ++i)
-        fe[a][i] = P[3 * i] * B[3 * a] + P[3 * i + 1] * B[3 * a + 1] + P[3 * i + 2] * B[3 * a + 2];
     double ehg = 0;
+    double Hm[4][3];  // the modes' forces H_m / 8: f_a += sum_m gamma_ma H_m
     if constexpr (kAssumedStrain) {
       // co-rotational: T = R R0 maps the element axes to the current axes (F = R U)
-      double R[9], T[9], q[4][3] = {}, ql[4][3], Ql[4][3];
+      double R[9], T[9], ql[4][3], Ql[4][3];
       t3::polar_rotation(F, R);
       double fr[12];
       unbatch(frame_, e, 12, fr);
       t3::mul(R, fr, T);
       for (int m = 0; m < 4; ++m)
-        for (int a = 0; a < 8; ++a)
-          for (int i = 0; i < 3; ++i) q[m][i] += g[8 * m + a] * ue[a][i];
-      for (int m = 0; m < 4; ++m)
         for (int k = 0; k < 3; ++k)
-          ql[m][k] = T[k] * q[m][0] + T[3 + k] * q[m][1] + T[6 + k] * q[m][2];
+          ql[m][k] = T[k] * qa[m][0] + T[3 + k] * qa[m][1] + T[6 + k] * qa[m][2];
       // E_hg = G_t(F) Ehat(ql): Ehat at unit shear modulus with the small-strain nu of the
       // material (lambda / mu and nubar fixed), G_t the current shear modulus
       double dG[9];
@@ -527,30 +555,32 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
       const double W[9] = {0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0};
       double Z[9];
       t3::mul(R, W, Z);
-      for (int k = 0; k < 9; ++k) Z[k] += Ehat * dG[k];  // the variation of G_t(F)
-      for (int a = 0; a < 8; ++a)
+      for (int k = 0; k < 9; ++k) P[k] += Z[k] + Ehat * dG[k];  // and the variation of G_t(F)
+      for (int m = 0; m < 4; ++m)
         for (int i = 0; i < 3; ++i)
-          fe[a][i] +=
-              Z[3 * i] * B[3 * a] + Z[3 * i + 1] * B[3 * a + 1] + Z[3 * i + 2] * B[3 * a + 2];
-      for (int m = 0; m < 4; ++m) {
-        double h[3];
-        for (int i = 0; i < 3; ++i)
-          h[i] = T[3 * i] * Ql[m][0] + T[3 * i + 1] * Ql[m][1] + T[3 * i + 2] * Ql[m][2];
-        for (int a = 0; a < 8; ++a)
-          for (int i = 0; i < 3; ++i) fe[a][i] += g[8 * m + a] * h[i];
-      }
+          Hm[m][i] =
+              0.125 * (T[3 * i] * Ql[m][0] + T[3 * i + 1] * Ql[m][1] + T[3 * i + 2] * Ql[m][2]);
     } else {
       const double kap = kappa_[e];
       for (int m = 0; m < 4; ++m) {
-        double h[3] = {};
-        for (int a = 0; a < 8; ++a)
-          for (int i = 0; i < 3; ++i) h[i] += g[8 * m + a] * ue[a][i];
-        ehg += h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
-        for (int i = 0; i < 3; ++i) h[i] *= kap;
-        for (int a = 0; a < 8; ++a)
-          for (int i = 0; i < 3; ++i) fe[a][i] += g[8 * m + a] * h[i];
+        ehg += qa[m][0] * qa[m][0] + qa[m][1] * qa[m][1] + qa[m][2] * qa[m][2];
+        for (int i = 0; i < 3; ++i) Hm[m][i] = 0.125 * (kap * qa[m][i]);
       }
       ehg *= 0.5 * kap;
+    }
+    // f_a = P B_a + sum_m gamma_ma H_m = (P - S) B_a + sum_m h_ma H_m / 8, S = sum_m H_m hx_m^T / 8
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        P[3 * i + j] -=
+            Hm[0][i] * hx[j] + Hm[1][i] * hx[3 + j] + Hm[2][i] * hx[6 + j] + Hm[3][i] * hx[9 + j];
+    double fe[8][3];
+    for (int i = 0; i < 3; ++i) {
+      const double Hi[4] = {Hm[0][i], Hm[1][i], Hm[2][i], Hm[3][i]};
+      double hf[8];
+      mode_forces(Hi, hf);
+      for (int a = 0; a < 8; ++a)
+        fe[a][i] =
+            P[3 * i] * B[3 * a] + P[3 * i + 1] * B[3 * a + 1] + P[3 * i + 2] * B[3 * a + 2] + hf[a];
     }
     for (int a = 0; a < 8; ++a) {
       double* p = f + 3 * c[a];
@@ -593,19 +623,7 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
     const int nl = std::min(kW, ne - e0);
     const double* B = &B0_[size_t(b) * 24 * kW];    // [24][kW]
     const double* hxb = &hx_[size_t(b) * 12 * kW];  // [12][kW]
-    alignas(64) double g[32 * kW];                  // gamma [32][kW], formed from hx and B
-    for (int m = 0; m < 4; ++m)
-      for (int a = 0; a < 8; ++a) {
-        GRIP_SIMD
-        for (int l = 0; l < kW; ++l) {
-          const double hl[3] = {hxb[(3 * m) * kW + l], hxb[(3 * m + 1) * kW + l],
-                                hxb[(3 * m + 2) * kW + l]};
-          const double Bl[3] = {B[(3 * a) * kW + l], B[(3 * a + 1) * kW + l],
-                                B[(3 * a + 2) * kW + l]};
-          g[(8 * m + a) * kW + l] = gamma_vector(m, a, hl, Bl);
-        }
-      }
-    const double* Mc = &Mc_[size_t(b) * 9 * kW];  // [9][kW]
+    const double* Mc = &Mc_[size_t(b) * 9 * kW];    // [9][kW]
     alignas(64) double ue[8][3][kW], ve[8][3][kW];
     alignas(64) double rho0[kW], V[kW], kap[kW];
     for (int l = 0; l < kW; ++l) {
@@ -623,11 +641,11 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
       V[l] = V0_[e];
       kap[l] = kAssumedStrain ? 0.0 : kappa_[e];
     }
-    alignas(64) double F[9][kW], Fd[9][kW];
+    alignas(64) double H[9][kW], F[9][kW], Fd[9][kW];  // H = grad u = F - I
     for (int k = 0; k < 9; ++k) {
       GRIP_SIMD
       for (int l = 0; l < kW; ++l) {
-        F[k][l] = k % 4 == 0 ? 1.0 : 0.0;
+        H[k][l] = 0.0;
         Fd[k][l] = 0.0;
       }
     }
@@ -636,10 +654,28 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
         for (int j = 0; j < 3; ++j) {
           GRIP_SIMD
           for (int l = 0; l < kW; ++l) {
-            F[3 * i + j][l] += ue[a][i][l] * B[(3 * a + j) * kW + l];
+            H[3 * i + j][l] += ue[a][i][l] * B[(3 * a + j) * kW + l];
             Fd[3 * i + j][l] += ve[a][i][l] * B[(3 * a + j) * kW + l];
           }
         }
+    for (int k = 0; k < 9; ++k) {
+      GRIP_SIMD
+      for (int l = 0; l < kW; ++l) F[k][l] = (k % 4 == 0 ? 1.0 : 0.0) + H[k][l];
+    }
+    // hourglass amplitudes q_m = (sum_a h_ma u_a - H hx_m) / 8 (as reduced_forces)
+    alignas(64) double qa[4][3][kW];
+    for (int i = 0; i < 3; ++i) {
+      GRIP_SIMD
+      for (int l = 0; l < kW; ++l) {
+        double sl[8], hu[4];
+        for (int a = 0; a < 8; ++a) sl[a] = ue[a][i][l];
+        mode_sums(sl, hu);
+        for (int m = 0; m < 4; ++m)
+          qa[m][i][l] = 0.125 * (hu[m] - (H[3 * i][l] * hxb[(3 * m) * kW + l] +
+                                          H[3 * i + 1][l] * hxb[(3 * m + 1) * kW + l] +
+                                          H[3 * i + 2][l] * hxb[(3 * m + 2) * kW + l]));
+      }
+    }
     alignas(64) double C[9][kW], J[kW], JJ[kW], Jm23[kW];
     GRIP_SIMD
     for (int l = 0; l < kW; ++l) {
@@ -686,16 +722,8 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
       power[l] = q * trD * Jl * V[l];
       for (int k = 0; k < 9; ++k) P[k][l] = V[l] * (Pl[k] + q * Cl[k]);  // q cof(F): bulk visc.
     }
-    alignas(64) double fe[8][3][kW];
-    for (int a = 0; a < 8; ++a)
-      for (int i = 0; i < 3; ++i) {
-        GRIP_SIMD
-        for (int l = 0; l < kW; ++l)
-          fe[a][i][l] = P[3 * i][l] * B[(3 * a) * kW + l] +
-                        P[3 * i + 1][l] * B[(3 * a + 1) * kW + l] +
-                        P[3 * i + 2][l] * B[(3 * a + 2) * kW + l];
-      }
     alignas(64) double ehg[kW];
+    alignas(64) double Hm[4][3][kW];  // the modes' forces H_m / 8 (as reduced_forces)
     if constexpr (kAssumedStrain) {
       // polar decomposition F = R U, lane by lane as t3::polar_rotation: a lane stops updating
       // at the iteration where t3::polar_rotation stops; inverted lanes are not iterated
@@ -744,19 +772,7 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
         }
         if (ndone == kW) break;
       }
-      // hourglass amplitudes q_m = sum_a gamma_ma u_a
-      alignas(64) double qm[4][3][kW];
-      for (int m = 0; m < 4; ++m)
-        for (int i = 0; i < 3; ++i)
-          for (int l = 0; l < kW; ++l) qm[m][i][l] = 0.0;
-      for (int m = 0; m < 4; ++m)
-        for (int a = 0; a < 8; ++a)
-          for (int i = 0; i < 3; ++i) {
-            GRIP_SIMD
-            for (int l = 0; l < kW; ++l) qm[m][i][l] += g[(8 * m + a) * kW + l] * ue[a][i][l];
-          }
       const double* frb = &frame_[size_t(b) * 12 * kW];  // [12][kW]
-      alignas(64) double Z[9][kW], hm[4][3][kW];
       GRIP_SIMD
       for (int l = 0; l < kW; ++l) {
         double Rl[9], fr[12], T[9], Fl[9], Cl[9], ql[4][3], Ql[4][3];
@@ -770,7 +786,7 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
         t3::mul(Rl, fr, T);
         for (int m = 0; m < 4; ++m)
           for (int k = 0; k < 3; ++k)
-            ql[m][k] = T[k] * qm[m][0][l] + T[3 + k] * qm[m][1][l] + T[6 + k] * qm[m][2][l];
+            ql[m][k] = T[k] * qa[m][0][l] + T[3 + k] * qa[m][1][l] + T[6 + k] * qa[m][2][l];
         double dG[9];
         const double G = mat.shear_tangent(Fl, Cl, J[l], Jm23[l], dG);
         const double Ehat =
@@ -798,49 +814,44 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
         const double W[9] = {0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0};
         double Zl[9];
         t3::mul(Rl, W, Zl);
-        for (int k = 0; k < 9; ++k) Z[k][l] = Zl[k] + Ehat * dG[k];  // the variation of G_t(F)
+        for (int k = 0; k < 9; ++k) P[k][l] += Zl[k] + Ehat * dG[k];  // and the variation of G_t
         for (int m = 0; m < 4; ++m)
           for (int i = 0; i < 3; ++i)
-            hm[m][i][l] = T[3 * i] * Ql[m][0] + T[3 * i + 1] * Ql[m][1] + T[3 * i + 2] * Ql[m][2];
+            Hm[m][i][l] =
+                0.125 * (T[3 * i] * Ql[m][0] + T[3 * i + 1] * Ql[m][1] + T[3 * i + 2] * Ql[m][2]);
       }
-      for (int a = 0; a < 8; ++a)
-        for (int i = 0; i < 3; ++i) {
-          GRIP_SIMD
-          for (int l = 0; l < kW; ++l)
-            fe[a][i][l] += Z[3 * i][l] * B[(3 * a) * kW + l] +
-                           Z[3 * i + 1][l] * B[(3 * a + 1) * kW + l] +
-                           Z[3 * i + 2][l] * B[(3 * a + 2) * kW + l];
-        }
-      for (int m = 0; m < 4; ++m)
-        for (int a = 0; a < 8; ++a)
-          for (int i = 0; i < 3; ++i) {
-            GRIP_SIMD
-            for (int l = 0; l < kW; ++l) fe[a][i][l] += g[(8 * m + a) * kW + l] * hm[m][i][l];
-          }
     } else {
-      for (int l = 0; l < kW; ++l) ehg[l] = 0.0;
-      for (int m = 0; m < 4; ++m) {
-        alignas(64) double h[3][kW];
-        for (int i = 0; i < 3; ++i)
-          for (int l = 0; l < kW; ++l) h[i][l] = 0.0;
-        for (int a = 0; a < 8; ++a)
-          for (int i = 0; i < 3; ++i) {
-            GRIP_SIMD
-            for (int l = 0; l < kW; ++l) h[i][l] += g[(8 * m + a) * kW + l] * ue[a][i][l];
-          }
-        GRIP_SIMD
-        for (int l = 0; l < kW; ++l) {
-          ehg[l] += h[0][l] * h[0][l] + h[1][l] * h[1][l] + h[2][l] * h[2][l];
-          for (int i = 0; i < 3; ++i) h[i][l] *= kap[l];
-        }
-        for (int a = 0; a < 8; ++a)
-          for (int i = 0; i < 3; ++i) {
-            GRIP_SIMD
-            for (int l = 0; l < kW; ++l) fe[a][i][l] += g[(8 * m + a) * kW + l] * h[i][l];
-          }
-      }
       GRIP_SIMD
-      for (int l = 0; l < kW; ++l) ehg[l] *= 0.5 * kap[l];
+      for (int l = 0; l < kW; ++l) {
+        double e2 = 0;
+        for (int m = 0; m < 4; ++m) {
+          e2 += qa[m][0][l] * qa[m][0][l] + qa[m][1][l] * qa[m][1][l] + qa[m][2][l] * qa[m][2][l];
+          for (int i = 0; i < 3; ++i) Hm[m][i][l] = 0.125 * (kap[l] * qa[m][i][l]);
+        }
+        ehg[l] = e2 * (0.5 * kap[l]);
+      }
+    }
+    // f_a = (P - S) B_a + sum_m h_ma H_m / 8, S = sum_m H_m hx_m^T / 8 (as reduced_forces)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        GRIP_SIMD
+        for (int l = 0; l < kW; ++l)
+          P[3 * i + j][l] -= Hm[0][i][l] * hxb[j * kW + l] + Hm[1][i][l] * hxb[(3 + j) * kW + l] +
+                             Hm[2][i][l] * hxb[(6 + j) * kW + l] +
+                             Hm[3][i][l] * hxb[(9 + j) * kW + l];
+      }
+    alignas(64) double fe[8][3][kW];
+    for (int i = 0; i < 3; ++i) {
+      GRIP_SIMD
+      for (int l = 0; l < kW; ++l) {
+        const double Hi[4] = {Hm[0][i][l], Hm[1][i][l], Hm[2][i][l], Hm[3][i][l]};
+        double hf[8];
+        mode_forces(Hi, hf);
+        for (int a = 0; a < 8; ++a)
+          fe[a][i][l] = P[3 * i][l] * B[(3 * a) * kW + l] +
+                        P[3 * i + 1][l] * B[(3 * a + 1) * kW + l] +
+                        P[3 * i + 2][l] * B[(3 * a + 2) * kW + l] + hf[a];
+      }
     }
     alignas(64) double W[kW];
     if (energies) {

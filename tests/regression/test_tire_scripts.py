@@ -88,17 +88,18 @@ try:
     check(rrc == rrc and rrc < 1.0, f"rolling resistance coefficient {rrc} finite")
 except (KeyError, ValueError) as e:
     check(False, f"tire_rolling_report output parsed: {e}")
-# scripts/tire_study on the coarse smooth tire, short holds (20 ms free rolling, 6 ms holds at
+# scripts/tire_study on the coarse smooth tire, short holds (20 ms free rolling, 12 ms holds at
 # 0 and 2 deg, 0 and 5 % slip) and the maps over one revolution: exit 0; the ISO 8855 signs
 # (a positive slip angle pulls the tire to -y: Fy < 0 at 2 deg; braking lowers Fx: at 5 % it
-# is more than 100 N below its value at 0 %, measured 127 N: the coarse tire is not yet steady
-# after 20 ms, so its Fx at 0 % is not 0; the spin 5 % below Omega0); report.md and the PNGs written; the energy maps' integral equals the
+# is more than 100 N below its value at 0 %, measured 652 N: the coarse tire is not yet steady
+# after 20 ms, so its Fx at 0 % is not 0, and with 6 ms holds the drop was 87-127 N, moved by
+# round-off; the spin 5 % below Omega0); report.md and the PNGs written; the energy maps' integral equals the
 # history's dissipation in the window within 1 % (measured 2e-5); --reuse; a bad pattern: exit 2.
 st = os.path.join(work, "study")
 study = os.path.join(repo, "scripts", "tire_study")
 coarse_study = coarse + coarse_ramps
 r = sh([study, "--patterns", "smooth", "--areas", "pcam", "--angles", "0,2", "--slips", "0,5",
-        "--warmup", "0.02", "--hold", "0.006", "--window", "0.003", "--ramp", "0.001",
+        "--warmup", "0.02", "--hold", "0.012", "--window", "0.006", "--ramp", "0.001",
         "--settle", "0.003", "--maps", "--grip", grip, "--out", st, *coarse_study])
 check(r.returncode == 0, f"tire_study: exit {r.returncode} {r.stderr[-300:]}")
 try:

@@ -12,11 +12,12 @@
 // for the three materials that run batched.
 //
 // Tolerances, relative (forces: to the largest nodal force): 1e-13 for the forces, the stable
-// step and the dissipation, 1e-12 for the energies. The two loops perform the same operations in
+// step, the dissipation and the inverted element's J, 1e-12 for the energies; the inverted
+// element itself must be the same. The two loops perform the same operations in
 // the same order per element; what differs is the contraction of a multiply and an add into one
 // fused multiply-add and J^-2/3 (within 2 ulp). Measured: at most 8e-16 for the forces, 5e-16
 // for the stable step and the dissipation, 2.4e-14 for the strain energy (the cancellation in
-// I1 J^-2/3 - 3 at J = 1.01). A lane mixed up, a padding lane scattered or an element skipped
+// I1 J^-2/3 - 3 at J = 1.01), 9 ulp (5e-15) for the inverted element's J. A lane mixed up, a padding lane scattered or an element skipped
 // gives differences of order 1.
 #include <gtest/gtest.h>
 
@@ -88,7 +89,7 @@ void compare(grip::Formulation form, const grip::Material& mat, double J, bool i
   ASSERT_GT(fmax, 0.0) << what;
   EXPECT_LE(dmax / fmax, 1e-13) << what;
   EXPECT_EQ(batched.r.inverted, scalar.r.inverted) << what;
-  EXPECT_EQ(batched.r.inverted_J, scalar.r.inverted_J) << what;
+  EXPECT_LE(rel(batched.r.inverted_J, scalar.r.inverted_J), 1e-13) << what;
   if (invert_one) {
     // the element pushed through (or, by the same nodes, a neighbour before it)
     EXPECT_GE(scalar.r.inverted, 0) << what;
