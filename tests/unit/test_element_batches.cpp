@@ -17,8 +17,8 @@
 // the same order per element; what differs is the contraction of a multiply and an add into one
 // fused multiply-add and J^-2/3 (within 2 ulp). Measured: at most 8e-16 for the forces, 5e-16
 // for the stable step and the dissipation, 2.4e-14 for the strain energy (the cancellation in
-// I1 J^-2/3 - 3 at J = 1.01), 9 ulp (5e-15) for the inverted element's J. A lane mixed up, a padding lane scattered or an element skipped
-// gives differences of order 1.
+// I1 J^-2/3 - 3 at J = 1.01), 9 ulp (5e-15) for the inverted element's J. A lane mixed up, a
+// padding lane scattered or an element skipped gives differences of order 1.
 #include <gtest/gtest.h>
 
 #include <algorithm>
