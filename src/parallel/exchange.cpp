@@ -1,7 +1,10 @@
 #include "parallel/exchange.hpp"
 
+#include <mpi.h>
+
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultComm.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_DefaultSerialComm.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_Export.hpp>
@@ -19,17 +22,30 @@ using GO = long long;
 using Map = Tpetra::Map<LO, GO>;
 using MV = Tpetra::MultiVector<double, LO, GO>;
 
+namespace {
+// Gathers to rank 0 (output, checkpoints) by MPI_Gatherv of each rank's owned rows: rank 0
+// keeps the global ids of the rows it receives, rank by rank (N ids, not a Tpetra map of N
+// global ids with its hash table and an Import: 9 MB on 2 ranks for 35 k nodes, measured).
+struct RootGather {
+  std::vector<int> counts, displs;  // rows per rank and their offsets (rank 0)
+  std::vector<int> gid;             // global id of each received row (rank 0)
+  int rows = 0;                     // this rank's rows: its first `rows` local entries
+};
+}  // namespace
+
 struct NodeExchange::Impl {
   Teuchos::RCP<const Teuchos::Comm<int>> comm;
   // owned/overlap: the interface nodes only (owned-shared, and owned-shared + ghosts)
-  Teuchos::RCP<const Map> owned, overlap, owned_all, root_nodes, owned_elems, root_elems;
-  Teuchos::RCP<Tpetra::Import<LO, GO>> import_ghosts, import_root_nodes, import_root_elems;
+  Teuchos::RCP<const Map> owned, overlap;
+  Teuchos::RCP<Tpetra::Import<LO, GO>> import_ghosts;
   Teuchos::RCP<Tpetra::Export<LO, GO>> export_owned;
   std::map<int, Teuchos::RCP<MV>> owned_mv, overlap_mv;  // by component count
   int num_owned = 0, num_local = 0, num_elems = 0;
   std::vector<int> iface;  // local ids: owned-shared first (n_iface_owned of them), then ghosts
   int n_iface_owned = 0;
   std::vector<double> reduce_buffer;
+  RootGather root_nodes, root_elems;
+  MPI_Comm raw_comm = MPI_COMM_SELF;
 
   MV& owned_vec(int nc) {
     auto& p = owned_mv[nc];
@@ -72,6 +88,7 @@ std::pair<int, int> NodeExchange::rank_and_size(bool serial) {
 
 NodeExchange::NodeExchange(const LocalMesh& mesh, bool serial) : impl_(new Impl) {
   auto& m = *impl_;
+  auto& raw_comm = m.raw_comm;
   m.comm = make_comm(serial);
   rank_ = m.comm->getRank();
   size_ = m.comm->getSize();
@@ -91,24 +108,23 @@ NodeExchange::NodeExchange(const LocalMesh& mesh, bool serial) : impl_(new Impl)
   m.overlap = Teuchos::rcp(new Map(inv, Teuchos::ArrayView<const GO>(iface_gid), 0, m.comm));
   m.import_ghosts = Teuchos::rcp(new Tpetra::Import<LO, GO>(m.owned, m.overlap));
   m.export_owned = Teuchos::rcp(new Tpetra::Export<LO, GO>(m.overlap, m.owned));
-  std::vector<GO> owned(mesh.node_gid.begin(), mesh.node_gid.begin() + mesh.num_owned);
-  m.owned_all = Teuchos::rcp(new Map(inv, Teuchos::ArrayView<const GO>(owned), 0, m.comm));
-  std::vector<GO> all;
-  if (rank_ == 0) {
-    all.resize(mesh.global_nodes);
-    std::iota(all.begin(), all.end(), 0);
-  }
-  m.root_nodes = Teuchos::rcp(new Map(inv, Teuchos::ArrayView<const GO>(all), 0, m.comm));
-  m.import_root_nodes = Teuchos::rcp(new Tpetra::Import<LO, GO>(m.owned_all, m.root_nodes));
-  m.owned_elems =
-      Teuchos::rcp(new Map(inv, Teuchos::ArrayView<const GO>(mesh.elem_gid), 0, m.comm));
-  std::vector<GO> alle;
-  if (rank_ == 0) {
-    alle.resize(mesh.global_elements);
-    std::iota(alle.begin(), alle.end(), 0);
-  }
-  m.root_elems = Teuchos::rcp(new Map(inv, Teuchos::ArrayView<const GO>(alle), 0, m.comm));
-  m.import_root_elems = Teuchos::rcp(new Tpetra::Import<LO, GO>(m.owned_elems, m.root_elems));
+  raw_comm = *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(m.comm, true)->getRawMpiComm();
+  auto setup_root = [&](RootGather& g, const std::vector<long long>& gids, int rows) {
+    g.rows = rows;
+    if (rank_ == 0) g.counts.resize(size_);
+    MPI_Gather(&rows, 1, MPI_INT, g.counts.data(), 1, MPI_INT, 0, raw_comm);
+    int total = 0;
+    if (rank_ == 0) {
+      g.displs.resize(size_);
+      for (int p = 0; p < size_; ++p) g.displs[p] = total, total += g.counts[p];
+      g.gid.resize(total);
+    }
+    std::vector<int> mine(gids.begin(), gids.begin() + rows);
+    MPI_Gatherv(mine.data(), rows, MPI_INT, g.gid.data(), g.counts.data(), g.displs.data(), MPI_INT,
+                0, raw_comm);
+  };
+  setup_root(m.root_nodes, mesh.node_gid, mesh.num_owned);
+  setup_root(m.root_elems, mesh.elem_gid, m.num_elems);
 }
 
 NodeExchange::~NodeExchange() = default;
@@ -136,27 +152,35 @@ void NodeExchange::owned_to_ghosts(double* data, int nc) {
   copy_out(ov, data, m.iface.data() + m.n_iface_owned, n - m.n_iface_owned, nc);
 }
 
+namespace {
+// Rank 0 gets out[gid][nc] from every rank's first g.rows rows of data (in global order).
+void gather_rows(const RootGather& g, MPI_Comm comm, int rank, int size, const double* data, int nc,
+                 std::vector<double>& out) {
+  std::vector<int> counts, displs;
+  std::vector<double> recv;
+  if (rank == 0) {
+    counts.resize(size);
+    displs.resize(size);
+    for (int p = 0; p < size; ++p) counts[p] = nc * g.counts[p], displs[p] = nc * g.displs[p];
+    recv.resize(size_t(nc) * g.gid.size());
+  }
+  MPI_Gatherv(data, nc * g.rows, MPI_DOUBLE, recv.data(), counts.data(), displs.data(), MPI_DOUBLE,
+              0, comm);
+  out.assign(size_t(nc) * g.gid.size(), 0.0);
+  for (size_t k = 0; k < g.gid.size(); ++k)
+    for (int c = 0; c < nc; ++c) out[size_t(nc) * g.gid[k] + c] = recv[size_t(nc) * k + c];
+}
+}  // namespace
+
 const double* NodeExchange::gather_nodes(const double* data, int nc, std::vector<double>& out) {
-  auto& m = *impl_;
   if (size_ == 1) return data;
-  MV ow(m.owned_all, nc);
-  copy_in(ow, data, nullptr, m.num_owned, nc);
-  MV root(m.root_nodes, nc);
-  root.doImport(ow, *m.import_root_nodes, Tpetra::INSERT);
-  out.resize(size_t(nc) * root.getLocalLength());
-  copy_out(root, out.data(), nullptr, static_cast<int>(root.getLocalLength()), nc);
+  gather_rows(impl_->root_nodes, impl_->raw_comm, rank_, size_, data, nc, out);
   return out.data();
 }
 
 const double* NodeExchange::gather_elements(const double* data, int nc, std::vector<double>& out) {
-  auto& m = *impl_;
   if (size_ == 1) return data;
-  MV own(m.owned_elems, nc);
-  copy_in(own, data, nullptr, m.num_elems, nc);
-  MV root(m.root_elems, nc);
-  root.doImport(own, *m.import_root_elems, Tpetra::INSERT);
-  out.resize(size_t(nc) * root.getLocalLength());
-  copy_out(root, out.data(), nullptr, static_cast<int>(root.getLocalLength()), nc);
+  gather_rows(impl_->root_elems, impl_->raw_comm, rank_, size_, data, nc, out);
   return out.data();
 }
 

@@ -2,8 +2,9 @@
 // NodeExchange: the ghost exchange between ranks over Tpetra. The owned map holds each rank's
 // owned nodes, the overlap map its owned + ghost nodes (the local numbering of LocalMesh);
 // Export(overlap -> owned, ADD) assembles forces and masses, Import(owned -> overlap) copies
-// the owners' values to the ghosts. Tpetra lives only in exchange.cpp; callers pass flat
-// [local node][ncomp] arrays. On one rank every call is a no-op (no copies).
+// the owners' values to the ghosts; the gathers to rank 0 (output) are MPI_Gatherv calls. Tpetra
+// and MPI live only in exchange.cpp; callers pass flat [local node][ncomp] arrays. On one rank
+// every call is a no-op (no copies).
 #include <memory>
 #include <utility>
 #include <vector>
