@@ -10,6 +10,8 @@
 # in microseconds per element-cycle, and the peak memory: the sum over the ranks of the maximum
 # resident set size (/usr/bin/time -v) minus that of the same scene on a 2 x 2 x 1 mesh with the
 # same number of ranks (libraries, MPI, Trilinos), divided by the elements = bytes per element.
+# The repetitions are interleaved; with more than one rank count a second table gives the
+# speed-up of the whole step, the median over the repetitions of paired runs' ratios.
 #
 #   bench/scene_timing.sh                    # reduced, fbar, full; 1 and 2 ranks; 3 repetitions
 #   REPEAT=5 FORMS="reduced" RANKS="1 2" bench/scene_timing.sh
@@ -78,23 +80,28 @@ EOF
 echo "# grip $("$GRIP" --version 2>/dev/null | head -1), scene $SCENE, cells $CELLS ($NE elements)"
 echo "# $(uptime)"
 echo "# $REPEAT repetitions, minimum reported; us = microseconds per element-cycle"
-printf '| %-8s | %5s | %5s | %8s | %8s | %8s | %8s | %9s | %8s | %9s |\n' formulation ranks steps \
-  "wall s" "us wall" "us step" "us timer" "us kernel" "RSS MB" "B/element"
-printf '|%s|\n' "----------|-------|-------|----------|----------|----------|----------|-----------|----------|-----------"
 
+# baseline memory per rank count: the same scene on a 2 x 2 x 1 mesh
+declare -A base
 for np in $RANKS; do
-  # baseline memory: same scene and ranks on a 2 x 2 x 1 mesh
-  base=""
   for r in $(seq "$REPEAT"); do
     wait_quiet >/dev/null
     run_one "$WORK/base_np$np" "$np" --set "scene.mesh.cells=[2,2,1]" "$@"
     k=$(rss_kb "$WORK/base_np$np")
-    if [ -z "$base" ] || [ "$k" -lt "$base" ]; then base=$k; fi
+    if [ -z "${base[$np]:-}" ] || [ "$k" -lt "${base[$np]}" ]; then base[$np]=$k; fi
   done
+  echo "#   baseline (cells 2,2,1) on $np rank(s): $((base[$np] / 1024)) MB total RSS" >&2
+done
+
+# The repetitions are interleaved (repetition r of every formulation and rank count before
+# repetition r + 1), so that a slow spell of a shared machine falls on all of them alike; the
+# speed-up is the median over the repetitions of the ratio of runs made one after the other.
+results="$WORK/results.txt"
+: >"$results"
+for r in $(seq "$REPEAT"); do
   for form in $FORMS; do
     sets=(--set "scene.mesh.cells=[$cx,$cy,$cz]" --set "scene.element.formulation=$form")
-    best_wall="" best_step="" best_timer="" best_kernel="" best_rss="" steps=""
-    for r in $(seq "$REPEAT"); do
+    for np in $RANKS; do
       d="$WORK/${form}_np${np}_$r"
       load=$(wait_quiet)
       run_one "$d" "$np" "${sets[@]}" "$@"
@@ -103,26 +110,47 @@ for np in $RANKS; do
       read -r st wall el ex up out < <(json "$d")
       read -r st0 wall0 _ _ _ _ < <(json "$d.setup")
       kb=$(rss_kb "$d")
-      read -r uw us ut uk < <(python3 -c "
-ne, st, wall, el, ex, up, st0, wall0 = $NE, $st, $wall, $el, $ex, $up, $st0, $wall0
-print(1e6 * wall / (st * ne), 1e6 * (wall - wall0) / ((st - st0) * ne),
-      1e6 * (el + ex + up) / (st * ne), 1e6 * el / (st * ne))")
-      echo "#   run $r: $form np=$np load=$load/$load0 steps=$st wall=$wall elements=$el exchange=$ex update=$up output=$out setup-run wall=$wall0 (steps $st0) rss=${kb}kB us_step=$us" >&2
-      min() { python3 -c "import sys; a=[float(x) for x in sys.argv[1:] if x]; print(min(a))" "$@"; }
-      best_wall=$(min "$best_wall" "$uw")
-      best_step=$(min "$best_step" "$us")
-      best_timer=$(min "$best_timer" "$ut")
-      best_kernel=$(min "$best_kernel" "$uk")
-      best_rss=$(min "$best_rss" "$kb")
-      best_w=$(min "${best_w:-}" "$wall")
-      steps=$st
+      echo "#   run $r: $form np=$np load=$load/$load0 steps=$st wall=$wall elements=$el exchange=$ex update=$up output=$out setup-run wall=$wall0 (steps $st0) rss=${kb}kB" >&2
+      echo "$form $np $r $st $wall $el $ex $up $st0 $wall0 $kb ${base[$np]}" >>"$results"
     done
-    bpe=$(python3 -c "print(round(($best_rss - $base) * 1024 / $NE))")
-    printf '| %-8s | %5s | %5s | %8.3f | %8.3f | %8.3f | %8.3f | %9.3f | %8.1f | %9s |\n' "$form" "$np" \
-      "$steps" "$best_w" "$best_wall" "$best_step" "$best_timer" "$best_kernel" \
-      "$(python3 -c "print($best_rss / 1024)")" "$bpe"
-    unset best_w
   done
-  echo "#   baseline (cells 2,2,1) on $np rank(s): $((base / 1024)) MB total RSS" >&2
 done
+
+python3 - "$results" "$NE" "$FORMS" "$RANKS" <<'EOF'
+import statistics, sys
+rows = [l.split() for l in open(sys.argv[1])]
+ne, forms, ranks = int(sys.argv[2]), sys.argv[3].split(), [int(x) for x in sys.argv[4].split()]
+runs = {}
+for f, np_, r, st, wall, el, ex, up, st0, wall0, kb, base in rows:
+    st, st0 = int(st), int(st0)
+    wall, el, ex, up, wall0 = (float(x) for x in (wall, el, ex, up, wall0))
+    runs.setdefault((f, int(np_)), {})[int(r)] = dict(
+        steps=st, wall=wall, uw=1e6 * wall / (st * ne),
+        us=1e6 * (wall - wall0) / ((st - st0) * ne), ut=1e6 * (el + ex + up) / (st * ne),
+        uk=1e6 * el / (st * ne), kb=int(kb), base=int(base))
+print("| formulation | ranks | steps |   wall s |  us wall |  us step | us timer | us kernel |"
+      "   RSS MB | B/element |")
+print("|----------|-------|-------|----------|----------|----------|----------|-----------|"
+      "----------|-----------|")
+for f in forms:
+    for n in ranks:
+        rr = list(runs[(f, n)].values())
+        m = lambda k: min(x[k] for x in rr)
+        kb = m("kb")
+        print(f"| {f:<8} | {n:5d} | {rr[0]['steps']:5d} | {m('wall'):8.3f} | {m('uw'):8.3f} | "
+              f"{m('us'):8.3f} | {m('ut'):8.3f} | {m('uk'):9.3f} | {kb / 1024:8.1f} | "
+              f"{round((kb - rr[0]['base']) * 1024 / ne):9d} |")
+if len(ranks) > 1:
+    print()
+    print("| formulation | ranks | speed-up of the whole step: median of paired runs | "
+          "ratio of the minima |")
+    print("|----------|-------|------|------|")
+    for f in forms:
+        one = runs[(f, ranks[0])]
+        for n in ranks[1:]:
+            other = runs[(f, n)]
+            ratios = [one[r]["us"] / other[r]["us"] for r in one if r in other]
+            mins = min(x["us"] for x in one.values()) / min(x["us"] for x in other.values())
+            print(f"| {f:<8} | {n:5d} | {statistics.median(ratios):.2f} | {mins:.2f} |")
+EOF
 echo "# work directory: $WORK"
