@@ -304,7 +304,7 @@ inline LinearGroup linear_group(const double (*ql)[3], const double* ia, int l) 
 inline double assumed_strain_hourglass(const double (*ql)[3], const double* ia, double V, double mu,
                                        double lam, double nub, double (*Ql)[3]) {
   double E = 0;
-  const double c = V / 3.0;  // integral of xi_l^2 dV
+  const double c = V * (1.0 / 3.0);  // integral of xi_l^2 dV
   for (int m = 0; m < 4; ++m) Ql[m][0] = Ql[m][1] = Ql[m][2] = 0.0;
   for (int l = 0; l < 3; ++l) {
     // strain linear in xi_l: normal terms of the two bending modes, the Poisson term
@@ -323,7 +323,7 @@ inline double assumed_strain_hourglass(const double (*ql)[3], const double* ia, 
   }
   // xi*eta*zeta mode: bilinear normal strains, deviatoric energy only (no volumetric locking):
   // mu int |dev e|^2 dV = mu (2/3) (V/9) sum_k (q_k / a_k)^2
-  const double c4 = mu * V * 2.0 / 27.0;
+  const double c4 = mu * V * (2.0 / 27.0);
   for (int k = 0; k < 3; ++k) {
     const double e4 = ql[3][k] * ia[k];
     E += c4 * e4 * e4;
@@ -342,12 +342,12 @@ inline double assumed_strain_hourglass(const double (*ql)[3], const double* ia, 
 inline double mean_dilatation_hourglass(const double (*ql)[3], const double* ia, double V,
                                         double (*Ql)[3]) {
   double E = 0;
-  const double c = V / 3.0;  // integral of xi_l^2 dV
+  const double c = V * (1.0 / 3.0);  // integral of xi_l^2 dV
   for (int m = 0; m < 4; ++m) Ql[m][0] = Ql[m][1] = Ql[m][2] = 0.0;
   for (int l = 0; l < 3; ++l) {
     const auto [k, j, mk, mj, ekk, ejj, g] = linear_group(ql, ia, l);
     const double glk = ql[mj][l] * ia[k], glj = ql[mk][l] * ia[j];
-    const double tr3 = (ekk + ejj) / 3.0;
+    const double tr3 = (ekk + ejj) * (1.0 / 3.0);
     // mu |dev e|^2 = mu [(ekk - tr3)^2 + (ejj - tr3)^2 + tr3^2 + (g^2 + glk^2 + glj^2) / 2]
     const double dk = ekk - tr3, dj = ejj - tr3;
     E += c * (dk * dk + dj * dj + tr3 * tr3 + 0.5 * (g * g + glk * glk + glj * glj));
@@ -360,7 +360,7 @@ inline double mean_dilatation_hourglass(const double (*ql)[3], const double* ia,
     Ql[mk][l] += c * glj * ia[j];
   }
   // xi*eta*zeta: mu (V/9) [(2/3) sum_k e_k^2 + (1/2) sum_{k != j} (ql_k / a_j)^2]
-  const double c4 = V / 9.0;
+  const double c4 = V * (1.0 / 9.0);
   for (int k = 0; k < 3; ++k) {
     const double e4 = ql[3][k] * ia[k];
     const double s1 = ql[3][k] * ia[(k + 1) % 3], s2 = ql[3][k] * ia[(k + 2) % 3];
@@ -398,12 +398,14 @@ inline void moment_of_modes(const double* fr, const double (*Ql)[3], const doubl
 // error below 2.9e-3, a least-squares fit), then three Newton steps y += y (1 - x y^3) / 3
 // (error 2 e^2 each: 1.6e-5, 5.2e-10, 5e-19, i.e. rounding: within 2 ulp of 1 / cbrt(x)).
 // Outside [2^-4.5, 2^4.5] (and for 0, negative, inf, nan) sets `fallback`: the caller then
-// takes 1 / std::cbrt(x) for that lane.
-inline double inv_cbrt_lane(double x, int& fallback) {
+// takes 1 / std::cbrt(x) for that lane. Branch-free (selects, and `|` where `&&` would be a
+// branch), with a 64-bit flag like the lanes: GCC vectorises the lane loop of inv_cbrt_batch.
+inline double inv_cbrt_lane(double x, long long& fallback) {
   constexpr double lo = 0.35355339059327373, hi = 2.8284271247461903;  // 2^-1.5, 2^1.5
-  const double xs = x < lo ? 8.0 * x : (x > hi ? 0.125 * x : x);
-  const double s = x < lo ? 2.0 : (x > hi ? 0.5 : 1.0);
-  fallback = !(xs >= lo && xs <= hi);
+  const bool small = x<lo, large = x> hi;
+  const double xs = small ? 8.0 * x : (large ? 0.125 * x : x);
+  const double s = small ? 2.0 : (large ? 0.5 : 1.0);
+  fallback = !(xs >= lo) | !(xs <= hi);
   const double t = xs - 1.0;
   double y = 0.022452458825380529;
   y = y * t - 0.11010487312828175;
@@ -426,10 +428,10 @@ constexpr bool kBatchedLoop = std::is_same_v<M, LinearElastic> || std::is_same_v
 
 // y[l] = x[l]^(-1/3) for the W lanes of a batch.
 inline void inv_cbrt_batch(const double* x, double* y) {
-  int fb[kW];
+  long long fb[kW];
   GRIP_SIMD
   for (int l = 0; l < kW; ++l) y[l] = inv_cbrt_lane(x[l], fb[l]);
-  int any = 0;
+  long long any = 0;
   for (int l = 0; l < kW; ++l) any |= fb[l];
   if (any)
     for (int l = 0; l < kW; ++l)
@@ -549,9 +551,10 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
         Y[k] = (k % 4 == 0 ? trU : 0.0) - 0.5 * (U[k] + U[3 * (k % 3) + k / 3]);
       t3::cof(Y, Yc);  // Y symmetric: Y^-1 = cof(Y) / det Y
       const double dY = Y[0] * Yc[0] + Y[1] * Yc[1] + Y[2] * Yc[2];
+      const double idY = 1.0 / dY;
       double w[3];
       for (int i = 0; i < 3; ++i)
-        w[i] = (Yc[3 * i] * M[0] + Yc[3 * i + 1] * M[1] + Yc[3 * i + 2] * M[2]) / dY;
+        w[i] = (Yc[3 * i] * M[0] + Yc[3 * i + 1] * M[1] + Yc[3 * i + 2] * M[2]) * idY;
       const double W[9] = {0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0};
       double Z[9];
       t3::mul(R, W, Z);
@@ -743,19 +746,26 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
           d[l] = Rl[0] * Cl[0] + Rl[1] * Cl[1] + Rl[2] * Cl[2];
           ad[l] = std::abs(d[l]);
         }
-        if (it < 2)
+        if (it == 0 && kHasSplit<Mat>) {
+          // R = F: |det R|^-1/3 = sqrt(J^-2/3), from the stress's cube root (the lanes with
+          // J <= 0 are not iterated)
+          GRIP_SIMD
+          for (int l = 0; l < kW; ++l) z[l] = std::sqrt(Jm23[l]);
+        } else if (it < 2) {
           inv_cbrt_batch(ad, z);
-        else
+        } else {
           for (int l = 0; l < kW; ++l) z[l] = 1.0;
+        }
         // the update (into Rn, with its change), then a select per lane, then the lanes' flags:
         // three branch-free loops the compiler vectorises (one loop with the select and the
         // count was not)
         alignas(64) double Rn[9][kW], change[kW];
         GRIP_SIMD
         for (int l = 0; l < kW; ++l) {
+          const double izd = 1.0 / (z[l] * d[l]);  // one division, as t3::polar_rotation
           double c2 = 0;
           for (int k = 0; k < 9; ++k) {
-            const double rk = 0.5 * (z[l] * R[k][l] + Rc[k][l] / (z[l] * d[l]));
+            const double rk = 0.5 * (z[l] * R[k][l] + Rc[k][l] * izd);
             c2 += (rk - R[k][l]) * (rk - R[k][l]);
             Rn[k][l] = rk;
           }
@@ -808,9 +818,10 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
           Y[k] = (k % 4 == 0 ? trU : 0.0) - 0.5 * (U[k] + U[3 * (k % 3) + k / 3]);
         t3::cof(Y, Yc);
         const double dY = Y[0] * Yc[0] + Y[1] * Yc[1] + Y[2] * Yc[2];
+        const double idY = 1.0 / dY;
         double w[3];
         for (int i = 0; i < 3; ++i)
-          w[i] = (Yc[3 * i] * M[0] + Yc[3 * i + 1] * M[1] + Yc[3 * i + 2] * M[2]) / dY;
+          w[i] = (Yc[3 * i] * M[0] + Yc[3 * i + 1] * M[1] + Yc[3 * i + 2] * M[2]) * idY;
         const double W[9] = {0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0};
         double Zl[9];
         t3::mul(Rl, W, Zl);

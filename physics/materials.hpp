@@ -96,8 +96,9 @@ struct NeoHookean {
   }
   /// G_t = (2 C10 / 3) I1 J^-5/3; dG_t/dF = (2 C10 / 3) J^-5/3 (2 F - 5/3 I1 F^-T)
   double shear_tangent(const double* F, const double* C, double J, double Jm23, double* dG) const {
-    const double I1 = t3::ddot(F, F), a = 2 * C10 / 3 * Jm23 / J;
-    for (int k = 0; k < 9; ++k) dG[k] = a * (2 * F[k] - 5.0 / 3.0 * I1 * C[k] / J);
+    const double I1 = t3::ddot(F, F), a = 2.0 / 3.0 * C10 * Jm23 / J;
+    const double c = 5.0 / 3.0 * I1 / J;  // one division, not one per component
+    for (int k = 0; k < 9; ++k) dG[k] = a * (2 * F[k] - c * C[k]);
     return a * I1;
   }
 };
@@ -155,10 +156,11 @@ struct MooneyRivlin {
     t3::mul(b, F, bF);
     const double I1 = t3::trace(b);
     const double I2 = 0.5 * (I1 * I1 - t3::ddot(b, b));
-    const double a = 2 * C10 / 3 * Jm23 / J, d = 2 * C01 / 3 * Jm23 * Jm23 / J;
+    const double iJ = 1.0 / J;
+    const double a = 2.0 / 3.0 * C10 * Jm23 * iJ, d = 2.0 / 3.0 * C01 * Jm23 * Jm23 * iJ;
     const double G = a * I1 + d * I2;
     // d(J^-n) = -n J^-n F^-T, F^-T = C / J: the J terms give -(5/3 a I1 + 7/3 d I2) C / J
-    const double cj = -(5.0 / 3.0 * a * I1 + 7.0 / 3.0 * d * I2) / J;
+    const double cj = -(5.0 / 3.0 * a * I1 + 7.0 / 3.0 * d * I2) * iJ;
     for (int k = 0; k < 9; ++k) dG[k] = 2 * a * F[k] + 2 * d * (I1 * F[k] - bF[k]) + cj * C[k];
     return G;
   }

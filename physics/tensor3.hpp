@@ -61,9 +61,10 @@ inline void polar_rotation(const double* A, double* R) {
     cof(R, C);
     const double d = R[0] * C[0] + R[1] * C[1] + R[2] * C[2];
     const double z = it < 2 ? 1.0 / std::cbrt(std::abs(d)) : 1.0;
+    const double izd = 1.0 / (z * d);  // R^-T = cof(R) / det R
     double change = 0;
     for (int k = 0; k < 9; ++k) {
-      const double r = 0.5 * (z * R[k] + C[k] / (z * d));  // R^-T = cof(R) / det R
+      const double r = 0.5 * (z * R[k] + C[k] * izd);
       change += (r - R[k]) * (r - R[k]);
       R[k] = r;
     }
