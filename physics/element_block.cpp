@@ -113,6 +113,35 @@ inline void gather(const std::array<int, 8>& c, const double* src, double (*dst)
   }
 }
 
+// The reference data of the one-point loops that they form in each step from the nodes'
+// reference coordinates X[8][3] (not stored: 168 B per element less to read per step), with
+// the same functions in the set-up, so that all of them round alike:
+// the centre Jacobian Jc = sum_a X_a xi_a^T / 8,
+inline void centre_jacobian(const double (*X)[3], double* Jc) {
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      double s = 0;
+      for (int a = 0; a < 8; ++a) s += X[a][i] * kXi[a][k];
+      Jc[3 * i + k] = 0.125 * s;
+    }
+}
+// Mc = Jc^-T = cof(Jc) / det Jc (for the characteristic length),
+inline void centre_inverse_transpose(const double* Jc, double* Mc) {
+  double C[9];
+  t3::cof(Jc, C);
+  const double id = 1.0 / (Jc[0] * C[0] + Jc[1] * C[1] + Jc[2] * C[2]);
+  for (int k = 0; k < 9; ++k) Mc[k] = C[k] * id;
+}
+// and hx_m = sum_b h_mb X_b ([4][3], for the hourglass amplitudes and forces).
+inline void hourglass_moments(const double (*X)[3], double* hx) {
+  for (int j = 0; j < 3; ++j) {
+    double s[8], h[4];
+    for (int a = 0; a < 8; ++a) s[a] = X[a][j];
+    mode_sums(s, h);
+    for (int m = 0; m < 4; ++m) hx[3 * m + j] = h[m];
+  }
+}
+
 // Characteristic length V/A_max from the centre Jacobian: Jc = F J0c, cof(Jc) = cof(F) cof(J0c),
 // and with Mc = J0c^-T the mid-section areas are the columns of cof(F) Mc (times det J0c);
 // L = 2 J / max_j |column_j(cof(F) Mc)| equals the edge for a cube (seed of the stable step).
@@ -174,10 +203,14 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
   rho_.assign(ne, params_.density);
   V0_.resize(ne);
   if (reduced) B0_.resize(batched_size(ne, 24));  // full, fbar use the Gauss-point data
-  Mc_.resize(batched_size(ne, 9));
+  if (!reduced) Mc_.resize(batched_size(ne, 9));  // the one-point loops form it from X
   mass_weights_.assign(8 * size_t(ne), 0.0);
   if (reduced) {
-    hx_.resize(batched_size(ne, 12));
+    // the reference coordinates of the block's nodes (ids below the largest in conn)
+    int nn = 0;
+    for (const auto& c : conn_)
+      for (int a : c) nn = std::max(nn, a + 1);
+    X0_.assign(x0, x0 + 3 * size_t(nn));
     if (assumed)
       frame_.resize(batched_size(ne, 12));
     else
@@ -219,24 +252,18 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
         if (reduced) B0_[bat(e, 3 * a + j, 24)] = B[a][j];
         BB += B[a][j] * B[a][j];
       }
-    double Jc[9] = {}, Cc[9];
-    for (int a = 0; a < 8; ++a)
-      for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k) Jc[3 * i + k] += X[a][i] * kXi[a][k] / 8;
-    t3::cof(Jc, Cc);
-    const double dc = t3::det(Jc);
-    for (int k = 0; k < 9; ++k) Mc_[bat(e, k, 9)] = Cc[k] / dc;
+    double Jc[9];
+    centre_jacobian(X, Jc);
+    if (!reduced) {
+      double Mc[9];
+      centre_inverse_transpose(Jc, Mc);
+      for (int k = 0; k < 9; ++k) Mc_[bat(e, k, 9)] = Mc[k];
+    }
     if (reduced) {
       // gamma_ia = (h_ia - (sum_b h_ib X_b) . B_a) / 8: orthogonal to every linear field, so the
-      // hourglass force vanishes for rigid motion and homogeneous strain (patch test). Stored:
-      // sum_b h_ib X_b (12 values, not gamma's 32); the loops use it through mode_sums and
-      // mode_forces.
-      for (int i = 0; i < 4; ++i) {
-        double hx[3] = {};
-        for (int b = 0; b < 8; ++b)
-          for (int j = 0; j < 3; ++j) hx[j] += kH[i][b] * X[b][j];
-        for (int j = 0; j < 3; ++j) hx_[bat(e, 3 * i + j, 12)] = hx[j];
-      }
+      // hourglass force vanishes for rigid motion and homogeneous strain (patch test). Neither
+      // gamma nor sum_b h_ib X_b is stored: the loops form hx from X (hourglass_moments) and use
+      // it through mode_sums and mode_forces.
       // kappa = 16/3 s G V B:B; with s = 0.5 the xi*eta mode of a cube has the energy of a
       // fully integrated element at nu = 0 (docs/theory.md).
       if (!assumed) kappa_[e] = 16.0 / 3.0 * params_.hourglass_stiffness * G0_ * V * BB;
@@ -252,7 +279,6 @@ ElementBlock::ElementBlock(std::vector<std::array<int, 8>> conn, const double* x
     }
   }
   pad_batches(B0_, ne, 24);
-  pad_batches(hx_, ne, 12);
   pad_batches(frame_, ne, 12);
   pad_batches(Mc_, ne, 9);
 }
@@ -449,10 +475,12 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
   const int ne = num_elements();
   for (int e = 0; e < ne; ++e) {
     const auto& c = conn_[e];
-    double B[24], hx[12], Mc[9];
+    double B[24], hx[12], Mc[9], Jc[9], X[8][3];
     unbatch(B0_, e, 24, B);
-    unbatch(hx_, e, 12, hx);
-    unbatch(Mc_, e, 9, Mc);
+    gather(c, X0_.data(), X);
+    hourglass_moments(X, hx);
+    centre_jacobian(X, Jc);
+    centre_inverse_transpose(Jc, Mc);
     double ue[8][3], ve[8][3];
     gather(c, u, ue);
     gather(c, v, ve);
@@ -624,10 +652,8 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
   for (int b = 0; b < nb; ++b) {
     const int e0 = b * kW;
     const int nl = std::min(kW, ne - e0);
-    const double* B = &B0_[size_t(b) * 24 * kW];    // [24][kW]
-    const double* hxb = &hx_[size_t(b) * 12 * kW];  // [12][kW]
-    const double* Mc = &Mc_[size_t(b) * 9 * kW];    // [9][kW]
-    alignas(64) double ue[8][3][kW], ve[8][3][kW];
+    const double* B = &B0_[size_t(b) * 24 * kW];  // [24][kW]
+    alignas(64) double ue[8][3][kW], ve[8][3][kW], Xe[8][3][kW];
     alignas(64) double rho0[kW], V[kW], kap[kW];
     for (int l = 0; l < kW; ++l) {
       const int e = std::min(e0 + l, ne - 1);
@@ -635,14 +661,29 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
       for (int a = 0; a < 8; ++a) {
         const double* pu = u + 3 * c[a];
         const double* pv = v + 3 * c[a];
+        const double* px = &X0_[3 * size_t(c[a])];
         for (int i = 0; i < 3; ++i) {
           ue[a][i][l] = pu[i];
           ve[a][i][l] = pv[i];
+          Xe[a][i][l] = px[i];
         }
       }
       rho0[l] = rho_[e];
       V[l] = V0_[e];
       kap[l] = kAssumedStrain ? 0.0 : kappa_[e];
+    }
+    // hx_m and Jc^-T from the reference coordinates (as reduced_forces)
+    alignas(64) double hxb[12 * kW], Mc[9 * kW];  // [12][kW], [9][kW]
+    GRIP_SIMD
+    for (int l = 0; l < kW; ++l) {
+      double Xl[8][3], hxl[12], Jcl[9], Mcl[9];
+      for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i) Xl[a][i] = Xe[a][i][l];
+      hourglass_moments(Xl, hxl);
+      centre_jacobian(Xl, Jcl);
+      centre_inverse_transpose(Jcl, Mcl);
+      for (int k = 0; k < 12; ++k) hxb[k * kW + l] = hxl[k];
+      for (int k = 0; k < 9; ++k) Mc[k * kW + l] = Mcl[k];
     }
     alignas(64) double H[9][kW], F[9][kW], Fd[9][kW];  // H = grad u = F - I
     for (int k = 0; k < 9; ++k) {
@@ -1212,7 +1253,14 @@ std::vector<double> ElementBlock::reference_stable_steps() const {
         for (int e = 0; e < num_elements(); ++e) {
           const double cd = std::sqrt((Kt + 4.0 / 3.0 * Gt) / rho_[e]);
           double Mc[9];
-          unbatch(Mc_, e, 9, Mc);
+          if (Mc_.empty()) {  // the one-point formulations: from X, as their loops
+            double X[8][3], Jc[9];
+            gather(conn_[e], X0_.data(), X);
+            centre_jacobian(X, Jc);
+            centre_inverse_transpose(Jc, Mc);
+          } else {
+            unbatch(Mc_, e, 9, Mc);
+          }
           dt[e] =
               element_dt(char_length(I, 1.0, Mc), cd, 0.0, params_.bv_linear, params_.bv_quadratic);
         }

@@ -119,16 +119,16 @@ class ElementBlock {
   double G0_;                      ///< small-strain shear modulus (hourglass stiffness)
   double lam_mu_ = 0, nubar_ = 0;  ///< assumed_strain: lambda / mu and nu / (1 - nu), small strain
   bool scalar_loop_ = false;
-  // B0_, hx_, frame_ and Mc_ are stored in batches of W = batch_width() elements,
+  // B0_, frame_ and Mc_ are stored in batches of W = batch_width() elements,
   // component-major within a batch: [e][k] is at [e / W][k][e % W], padded to whole batches
   // with copies of the last element, so that a batch's lanes load as one vector.
-  std::vector<double> rho_;    ///< [e] density (mass scaling may raise it)
-  std::vector<double> V0_;     ///< [e] reference volume
-  std::vector<double> B0_;     ///< [e][8][3] volume-averaged shape-function gradients (FB)
-  std::vector<double> hx_;     ///< [e][4][3] sum_b h_mb X_b, for the FB hourglass vectors gamma
-  std::vector<double> kappa_;  ///< [e] hourglass stiffness (reduced only)
-  std::vector<double> frame_;  ///< [e][12] element axes R0 (9), 1/a_k (3), assumed_strain
-  std::vector<double> Mc_;     ///< [e][9] J0(centre)^-T, for the characteristic length
+  std::vector<double> rho_;           ///< [e] density (mass scaling may raise it)
+  std::vector<double> V0_;            ///< [e] reference volume
+  std::vector<double> B0_;            ///< [e][8][3] volume-averaged shape-function gradients (FB)
+  std::vector<double> X0_;            ///< [node][3] reference coordinates (one-point formulations)
+  std::vector<double> kappa_;         ///< [e] hourglass stiffness (reduced only)
+  std::vector<double> frame_;         ///< [e][12] element axes R0 (9), 1/a_k (3), assumed_strain
+  std::vector<double> Mc_;            ///< [e][9] J0(centre)^-T, characteristic length (full, fbar)
   std::vector<double> mass_weights_;  ///< [e][8] integral of N_a over the reference element
   std::vector<double> gp_;  ///< [e][8][10] per Gauss point J0^-1 (9) and w det J0 (full/fbar)
 };
