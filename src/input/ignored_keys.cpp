@@ -48,7 +48,7 @@ void material(const Json& m, const std::string& path, std::vector<std::string>& 
 }
 
 void element(const Json& e, const std::string& path, std::vector<std::string>& out) {
-  check_choice(e, path, "formulation", "reduced",
+  check_choice(e, path, "formulation", "one_point_fbar",
                {"bulk_viscosity_linear", "bulk_viscosity_quadratic"},
                {{"reduced", {"hourglass_stiffness"}},
                 {"full", {}},

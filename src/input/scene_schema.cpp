@@ -184,20 +184,22 @@ SchemaNode material_schema() {
 
 SchemaNode element_schema() {
   SchemaNode e = map_node("Hex8 formulation, hourglass control and bulk viscosity.");
-  e.add("formulation",
-        enum_node("`reduced`: 1-point with Flanagan-Belytschko hourglass control (C3D8R); "
-                  "`full`: 2x2x2 Gauss; `fbar`: 2x2x2 with F-bar (near-incompressible rubber); "
-                  "`assumed_strain`: 1-point with co-rotational assumed-strain stabilisation from "
-                  "the material's current moduli (Belytschko-Bindeman ASQBI; no coefficient; "
-                  "about 1.8 times reduced's cost; for sliding blocks on coarse meshes it "
-                  "matches fbar, see docs/formulations.md); `one_point_fbar`: the same 1-point "
-                  "element with the hourglass energy of the mean-dilatation element (fbar's "
-                  "stiffness on parallelepipeds at assumed_strain's cost; stiffer than "
-                  "assumed_strain in bending, softer in confined compression: docs/theory.md "
-                  "section 3; it meets the coarse-mesh accuracy targets of "
-                  "docs/verification.md). The default stays `reduced`: the one-point "
-                  "stabilised elements cost 1.6-1.85 times as much (docs/performance.md).",
-                  {"reduced", "full", "fbar", "assumed_strain", "one_point_fbar"}, "reduced"));
+  e.add(
+      "formulation",
+      enum_node("`reduced`: 1-point with Flanagan-Belytschko hourglass control (C3D8R); "
+                "`full`: 2x2x2 Gauss; `fbar`: 2x2x2 with F-bar (near-incompressible rubber); "
+                "`assumed_strain`: 1-point with co-rotational assumed-strain stabilisation from "
+                "the material's current moduli (Belytschko-Bindeman ASQBI; no coefficient; "
+                "about 1.7 times reduced's cost; for sliding blocks on coarse meshes it "
+                "matches fbar, see docs/formulations.md); `one_point_fbar`: the same 1-point "
+                "element with the hourglass energy of the mean-dilatation element (fbar's "
+                "stiffness on parallelepipeds at assumed_strain's cost; stiffer than "
+                "assumed_strain in bending, softer in confined compression: docs/theory.md "
+                "section 3; it meets the coarse-mesh accuracy targets of "
+                "docs/verification.md; the default: within 2 % of the converged stiffness on "
+                "a 4 x 4 x 4 bonded block, at 1.6 times reduced's cost, docs/performance.md; "
+                "like fbar it is too stiff in bending of elements much longer than thick).",
+                {"reduced", "full", "fbar", "assumed_strain", "one_point_fbar"}, "one_point_fbar"));
   e.add("hourglass_stiffness",
         real_node("reduced: Flanagan-Belytschko stiffness coefficient (as LS-DYNA's QM for "
                   "IHQ=4; 0.03-0.1 usual).",

@@ -359,7 +359,7 @@ TEST(Validate, DefaultsAreFilledIn) {
   EXPECT_EQ(r.at("title"), "defaults");
   EXPECT_EQ(r.at("mesh").at("generator"), "box");
   EXPECT_EQ(r.at("mesh").at("cells"), Json::array({8, 8, 4}));
-  EXPECT_EQ(r.at("element").at("formulation"), "reduced");
+  EXPECT_EQ(r.at("element").at("formulation"), "one_point_fbar");
   EXPECT_EQ(r.at("material").at("model"), "neo_hookean");
   EXPECT_DOUBLE_EQ(r.at("time").at("dt_safety").get<double>(), 0.9);
   EXPECT_DOUBLE_EQ(r.at("time").at("end").get<double>(), 0.01);
