@@ -43,9 +43,9 @@ run_one() {
   local cmd=(sh -c 'exec /usr/bin/time -v -o "$0/time.${OMPI_COMM_WORLD_RANK:-0}" "$@"' "$dir"
              "$GRIP" run "$SCENE" --output "$dir" "$@")
   if [ "$np" -eq 1 ]; then
-    "${cmd[@]}" 2>"$dir/stderr" || { cat "$dir/stderr" >&2; return 1; }
+    "${cmd[@]}" >"$dir/stdout" 2>"$dir/stderr" || { cat "$dir/stderr" >&2; return 1; }
   else
-    mpirun --oversubscribe -np "$np" "${cmd[@]}" 2>"$dir/stderr" ||
+    mpirun --oversubscribe -np "$np" "${cmd[@]}" >"$dir/stdout" 2>"$dir/stderr" ||
       { cat "$dir/stderr" >&2; return 1; }
   fi
 }
