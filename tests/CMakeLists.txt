@@ -1,4 +1,5 @@
-# Three tiers of tests as CTest labels (unit, verification, regression) plus mpi (2 ranks).
+# Three tiers of tests as CTest labels (unit, verification, regression) plus mpi (2 ranks, and
+# one comparison on 3).
 # Each test is one GoogleTest executable: grip_test(<name> <label> <source>...), with the
 # main() of test_main.cpp (MPI and Tpetra initialised).
 function(grip_test name label)
@@ -111,3 +112,10 @@ foreach(src ${mpi_tests})
   get_filename_component(n ${src} NAME_WE)
   grip_mpi_test(mpi_${n} ${src})
 endforeach()
+# The 1-rank/N-rank comparison on 3 ranks too: the middle rank of 3 owns shared nodes and has
+# ghosts (on 2 ranks rank 0 owns every shared node and rank 1 has only ghosts).
+add_test(NAME mpi_test_ranks_match_3
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
+                 $<TARGET_FILE:mpi_test_ranks_match> ${MPIEXEC_POSTFLAGS})
+set_tests_properties(mpi_test_ranks_match_3 PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")

@@ -149,7 +149,34 @@ void NodeExchange::owned_to_ghosts(double* data, int nc) {
   const int n = static_cast<int>(m.iface.size());
   copy_in(ow, data, m.iface.data(), m.n_iface_owned, nc);
   ov.doImport(ow, *m.import_ghosts, Tpetra::INSERT);
-  copy_out(ov, data, m.iface.data() + m.n_iface_owned, n - m.n_iface_owned, nc);
+  // the ghosts are the overlap map's rows n_iface_owned .. n-1 (a rank that owns shared nodes
+  // and has ghosts too: one in the middle of 3 or more)
+  auto v = ov.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (int k = m.n_iface_owned; k < n; ++k)
+    for (int c = 0; c < nc; ++c) data[size_t(nc) * m.iface[k] + c] = v(k, c);
+}
+
+void NodeExchange::owned_to_ghosts(double* a, double* b, int nc) {
+  if (size_ == 1) return;
+  auto& m = *impl_;
+  MV& ov = m.overlap_vec(2 * nc);
+  MV& ow = m.owned_vec(2 * nc);
+  const int n = static_cast<int>(m.iface.size()), no = m.n_iface_owned;
+  {
+    auto v = ow.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (int k = 0; k < no; ++k)
+      for (int c = 0; c < nc; ++c) {
+        v(k, c) = a[size_t(nc) * m.iface[k] + c];
+        v(k, nc + c) = b[size_t(nc) * m.iface[k] + c];
+      }
+  }
+  ov.doImport(ow, *m.import_ghosts, Tpetra::INSERT);
+  auto v = ov.getLocalViewHost(Tpetra::Access::ReadOnly);
+  for (int k = no; k < n; ++k)
+    for (int c = 0; c < nc; ++c) {
+      a[size_t(nc) * m.iface[k] + c] = v(k, c);
+      b[size_t(nc) * m.iface[k] + c] = v(k, nc + c);
+    }
 }
 
 namespace {

@@ -1,7 +1,9 @@
 // Requirement: a scene run on 2 ranks gives the history of the 1-rank run to 1e-10 relative,
 // every column, for every kind of external work (rigid plate, pressure, prescribed velocity
 // and displacement, moving road). Both runs happen inside this 2-rank job: the reference with a
-// serial communicator on each process, then the distributed one.
+// serial communicator on each process, then the distributed one. The same executable also runs
+// on 3 ranks (mpi_test_ranks_match_3), where the middle rank both owns shared nodes and has
+// ghosts: the ghost update must read the ghosts' rows of the exchange, not the first rows.
 #include <gtest/gtest.h>
 
 #include <Tpetra_Core.hpp>
@@ -197,17 +199,19 @@ TEST_P(RanksMatch, HistoryEqualsOneRank) {
   grip::RunOptions dist;
   dist.output_dir = std::string(GRIP_BINARY_DIR) + "/test_tmp/mpi_" + GetParam();
   const grip::RunResult two = grip::run_scene(scene, dist);
-  EXPECT_EQ(two.ranks, 2);
+  const int ranks = Tpetra::getDefaultComm()->getSize();  // 2, or 3 (mpi_test_ranks_match_3)
+  EXPECT_GE(ranks, 2);
+  EXPECT_EQ(two.ranks, ranks);
+  const std::string vs = "1 rank vs " + std::to_string(ranks) + " ranks, ";
   double worst = 0;
   compare(one, two, worst);
-  grip::test::record("1 rank vs 2 ranks, " + GetParam(), "worst history difference / column scale",
-                     worst, 1e-10)
-      .note("the reference with a serial communicator inside the same 2-rank job");
+  grip::test::record(vs + GetParam(), "worst history difference / column scale", worst, 1e-10)
+      .note("the reference with a serial communicator inside the same job");
   if (GetParam().find("_top") != std::string::npos) {
     // not vacuous: the load does work, and the balance closes on 2 ranks as on 1
     EXPECT_GT(std::abs(one.final_value("external_work")), 1e-4);
     EXPECT_LT(two.max_energy_error, 1e-2);
-    grip::test::record("1 rank vs 2 ranks, " + GetParam(), "2-rank max energy error",
+    grip::test::record(vs + GetParam(), std::to_string(ranks) + "-rank max energy error",
                        two.max_energy_error, 1e-2);
   }
   if (GetParam() == "membrane_tube") {
@@ -226,11 +230,11 @@ TEST_P(RanksMatch, HistoryEqualsOneRank) {
     EXPECT_GT(one.final_value("friction_force_x"), 10.0);
   }
   if (Tpetra::getDefaultComm()->getRank() == 0) {
-    // one output set, written by rank 0, that says it ran on 2 ranks
+    // one output set, written by rank 0, that says how many ranks it ran on
     std::ifstream in(dist.output_dir + "/summary.json");
     ASSERT_TRUE(in.good());
     const auto s = grip::Json::parse(in);
-    EXPECT_EQ(s.at("ranks").get<int>(), 2);
+    EXPECT_EQ(s.at("ranks").get<int>(), ranks);
     EXPECT_EQ(s.at("status").get<std::string>(), "ok");
     EXPECT_TRUE(std::filesystem::exists(dist.output_dir + "/fields.h5"));
   }
