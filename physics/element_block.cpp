@@ -428,7 +428,7 @@ inline void moment_of_modes(const double* fr, const double (*Ql)[3], const doubl
 // branch), with a 64-bit flag like the lanes: GCC vectorises the lane loop of inv_cbrt_batch.
 inline double inv_cbrt_lane(double x, long long& fallback) {
   constexpr double lo = 0.35355339059327373, hi = 2.8284271247461903;  // 2^-1.5, 2^1.5
-  const bool small = x<lo, large = x> hi;
+  const bool small = (x < lo), large = (x > hi);
   const double xs = small ? 8.0 * x : (large ? 0.125 * x : x);
   const double s = small ? 2.0 : (large ? 0.5 : 1.0);
   fallback = !(xs >= lo) | !(xs <= hi);
@@ -484,23 +484,23 @@ ElementStepResult ElementBlock::reduced_forces(const Mat& mat, const double* u, 
     double ue[8][3], ve[8][3];
     gather(c, u, ue);
     gather(c, v, ve);
-    double H[9] = {}, Fd[9] = {}, F[9];  // H = grad u = F - I
+    double Du[9] = {}, Fd[9] = {}, F[9];  // Du = grad u = F - I
     for (int a = 0; a < 8; ++a)
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
-          H[3 * i + j] += ue[a][i] * B[3 * a + j];
+          Du[3 * i + j] += ue[a][i] * B[3 * a + j];
           Fd[3 * i + j] += ve[a][i] * B[3 * a + j];
         }
-    for (int k = 0; k < 9; ++k) F[k] = (k % 4 == 0 ? 1.0 : 0.0) + H[k];
-    // hourglass amplitudes q_m = sum_a gamma_ma u_a = (sum_a h_ma u_a - H hx_m) / 8
+    for (int k = 0; k < 9; ++k) F[k] = (k % 4 == 0 ? 1.0 : 0.0) + Du[k];
+    // hourglass amplitudes q_m = sum_a gamma_ma u_a = (sum_a h_ma u_a - Du hx_m) / 8
     double qa[4][3];
     for (int i = 0; i < 3; ++i) {
       double s[8], hu[4];
       for (int a = 0; a < 8; ++a) s[a] = ue[a][i];
       mode_sums(s, hu);
       for (int m = 0; m < 4; ++m)
-        qa[m][i] = 0.125 * (hu[m] - (H[3 * i] * hx[3 * m] + H[3 * i + 1] * hx[3 * m + 1] +
-                                     H[3 * i + 2] * hx[3 * m + 2]));
+        qa[m][i] = 0.125 * (hu[m] - (Du[3 * i] * hx[3 * m] + Du[3 * i + 1] * hx[3 * m + 1] +
+                                     Du[3 * i + 2] * hx[3 * m + 2]));
     }
     double C[9];
     t3::cof(F, C);
@@ -685,11 +685,11 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
       for (int k = 0; k < 12; ++k) hxb[k * kW + l] = hxl[k];
       for (int k = 0; k < 9; ++k) Mc[k * kW + l] = Mcl[k];
     }
-    alignas(64) double H[9][kW], F[9][kW], Fd[9][kW];  // H = grad u = F - I
+    alignas(64) double Du[9][kW], F[9][kW], Fd[9][kW];  // Du = grad u = F - I
     for (int k = 0; k < 9; ++k) {
       GRIP_SIMD
       for (int l = 0; l < kW; ++l) {
-        H[k][l] = 0.0;
+        Du[k][l] = 0.0;
         Fd[k][l] = 0.0;
       }
     }
@@ -698,15 +698,15 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
         for (int j = 0; j < 3; ++j) {
           GRIP_SIMD
           for (int l = 0; l < kW; ++l) {
-            H[3 * i + j][l] += ue[a][i][l] * B[(3 * a + j) * kW + l];
+            Du[3 * i + j][l] += ue[a][i][l] * B[(3 * a + j) * kW + l];
             Fd[3 * i + j][l] += ve[a][i][l] * B[(3 * a + j) * kW + l];
           }
         }
     for (int k = 0; k < 9; ++k) {
       GRIP_SIMD
-      for (int l = 0; l < kW; ++l) F[k][l] = (k % 4 == 0 ? 1.0 : 0.0) + H[k][l];
+      for (int l = 0; l < kW; ++l) F[k][l] = (k % 4 == 0 ? 1.0 : 0.0) + Du[k][l];
     }
-    // hourglass amplitudes q_m = (sum_a h_ma u_a - H hx_m) / 8 (as reduced_forces)
+    // hourglass amplitudes q_m = (sum_a h_ma u_a - Du hx_m) / 8 (as reduced_forces)
     alignas(64) double qa[4][3][kW];
     for (int i = 0; i < 3; ++i) {
       GRIP_SIMD
@@ -715,9 +715,9 @@ ElementStepResult ElementBlock::reduced_forces_batched(const Mat& mat, const dou
         for (int a = 0; a < 8; ++a) sl[a] = ue[a][i][l];
         mode_sums(sl, hu);
         for (int m = 0; m < 4; ++m)
-          qa[m][i][l] = 0.125 * (hu[m] - (H[3 * i][l] * hxb[(3 * m) * kW + l] +
-                                          H[3 * i + 1][l] * hxb[(3 * m + 1) * kW + l] +
-                                          H[3 * i + 2][l] * hxb[(3 * m + 2) * kW + l]));
+          qa[m][i][l] = 0.125 * (hu[m] - (Du[3 * i][l] * hxb[(3 * m) * kW + l] +
+                                          Du[3 * i + 1][l] * hxb[(3 * m + 1) * kW + l] +
+                                          Du[3 * i + 2][l] * hxb[(3 * m + 2) * kW + l]));
       }
     }
     alignas(64) double C[9][kW], J[kW], JJ[kW], Jm23[kW];

@@ -772,7 +772,7 @@ void Simulation::advance_positions(double dt) {
   for (auto& c : constraints_) c->advance(dt);
   t_update_.stop();
   t_exchange_.start();
-  ex_->owned_to_ghosts(nf_.u.data(), nf_.v.data(), 3);  // one exchange for both
+  ex_->owned_to_ghosts({nf_.u.data(), nf_.v.data()}, 3);  // one exchange for both
   t_exchange_.stop();
   ls_.t += dt;
   ls_.dt_prev = dt;

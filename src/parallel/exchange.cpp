@@ -88,7 +88,6 @@ std::pair<int, int> NodeExchange::rank_and_size(bool serial) {
 
 NodeExchange::NodeExchange(const LocalMesh& mesh, bool serial) : impl_(new Impl) {
   auto& m = *impl_;
-  auto& raw_comm = m.raw_comm;
   m.comm = make_comm(serial);
   rank_ = m.comm->getRank();
   size_ = m.comm->getSize();
@@ -108,11 +107,12 @@ NodeExchange::NodeExchange(const LocalMesh& mesh, bool serial) : impl_(new Impl)
   m.overlap = Teuchos::rcp(new Map(inv, Teuchos::ArrayView<const GO>(iface_gid), 0, m.comm));
   m.import_ghosts = Teuchos::rcp(new Tpetra::Import<LO, GO>(m.owned, m.overlap));
   m.export_owned = Teuchos::rcp(new Tpetra::Export<LO, GO>(m.overlap, m.owned));
-  raw_comm = *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(m.comm, true)->getRawMpiComm();
+  m.raw_comm =
+      *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(m.comm, true)->getRawMpiComm();
   auto setup_root = [&](RootGather& g, const std::vector<long long>& gids, int rows) {
     g.rows = rows;
     if (rank_ == 0) g.counts.resize(size_);
-    MPI_Gather(&rows, 1, MPI_INT, g.counts.data(), 1, MPI_INT, 0, raw_comm);
+    MPI_Gather(&rows, 1, MPI_INT, g.counts.data(), 1, MPI_INT, 0, m.raw_comm);
     int total = 0;
     if (rank_ == 0) {
       g.displs.resize(size_);
@@ -121,7 +121,7 @@ NodeExchange::NodeExchange(const LocalMesh& mesh, bool serial) : impl_(new Impl)
     }
     std::vector<int> mine(gids.begin(), gids.begin() + rows);
     MPI_Gatherv(mine.data(), rows, MPI_INT, g.gid.data(), g.counts.data(), g.displs.data(), MPI_INT,
-                0, raw_comm);
+                0, m.raw_comm);
   };
   setup_root(m.root_nodes, mesh.node_gid, mesh.num_owned);
   setup_root(m.root_elems, mesh.elem_gid, m.num_elems);
@@ -142,41 +142,35 @@ void NodeExchange::sum_to_owned(double* data, int nc) {
 }
 
 void NodeExchange::owned_to_ghosts(double* data, int nc) {
-  if (size_ == 1) return;
-  auto& m = *impl_;
-  MV& ov = m.overlap_vec(nc);
-  MV& ow = m.owned_vec(nc);
-  const int n = static_cast<int>(m.iface.size());
-  copy_in(ow, data, m.iface.data(), m.n_iface_owned, nc);
-  ov.doImport(ow, *m.import_ghosts, Tpetra::INSERT);
-  // the ghosts are the overlap map's rows n_iface_owned .. n-1 (a rank that owns shared nodes
-  // and has ghosts too: one in the middle of 3 or more)
-  auto v = ov.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (int k = m.n_iface_owned; k < n; ++k)
-    for (int c = 0; c < nc; ++c) data[size_t(nc) * m.iface[k] + c] = v(k, c);
+  owned_to_ghosts({data}, nc);
 }
 
-void NodeExchange::owned_to_ghosts(double* a, double* b, int nc) {
+void NodeExchange::owned_to_ghosts(std::initializer_list<double*> arrays, int nc) {
   if (size_ == 1) return;
   auto& m = *impl_;
-  MV& ov = m.overlap_vec(2 * nc);
-  MV& ow = m.owned_vec(2 * nc);
+  const int na = static_cast<int>(arrays.size());
+  MV& ov = m.overlap_vec(na * nc);
+  MV& ow = m.owned_vec(na * nc);
   const int n = static_cast<int>(m.iface.size()), no = m.n_iface_owned;
   {
     auto v = ow.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (int k = 0; k < no; ++k)
-      for (int c = 0; c < nc; ++c) {
-        v(k, c) = a[size_t(nc) * m.iface[k] + c];
-        v(k, nc + c) = b[size_t(nc) * m.iface[k] + c];
-      }
+    int col = 0;
+    for (const double* a : arrays) {
+      for (int k = 0; k < no; ++k)
+        for (int c = 0; c < nc; ++c) v(k, col + c) = a[size_t(nc) * m.iface[k] + c];
+      col += nc;
+    }
   }
   ov.doImport(ow, *m.import_ghosts, Tpetra::INSERT);
+  // the ghosts are the overlap map's rows no .. n-1 (rows 0 .. no-1 are the owned shared nodes;
+  // a rank with both is one in the middle of 3 or more)
   auto v = ov.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (int k = no; k < n; ++k)
-    for (int c = 0; c < nc; ++c) {
-      a[size_t(nc) * m.iface[k] + c] = v(k, c);
-      b[size_t(nc) * m.iface[k] + c] = v(k, nc + c);
-    }
+  int col = 0;
+  for (double* a : arrays) {
+    for (int k = no; k < n; ++k)
+      for (int c = 0; c < nc; ++c) a[size_t(nc) * m.iface[k] + c] = v(k, col + c);
+    col += nc;
+  }
 }
 
 namespace {

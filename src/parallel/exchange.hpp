@@ -5,6 +5,7 @@
 // the owners' values to the ghosts; the gathers to rank 0 (output) are MPI_Gatherv calls. Tpetra
 // and MPI live only in exchange.cpp; callers pass flat [local node][ncomp] arrays. On one rank
 // every call is a no-op (no copies).
+#include <initializer_list>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -27,8 +28,8 @@ class NodeExchange {
   void sum_to_owned(double* data, int ncomp);
   /// Ghost entries get their owner's values.
   void owned_to_ghosts(double* data, int ncomp);
-  /// The same for two arrays of ncomp components in one exchange (u and v each step).
-  void owned_to_ghosts(double* a, double* b, int ncomp);
+  /// The same for several arrays of ncomp components in one exchange (u and v each step).
+  void owned_to_ghosts(std::initializer_list<double*> arrays, int ncomp);
   /// Rank 0 gets [global node][ncomp] in global order: on one rank `data` itself (local order
   /// is global order there), otherwise `buffer`, filled (other ranks get an empty buffer).
   const double* gather_nodes(const double* data, int ncomp, std::vector<double>& buffer);
