@@ -7,12 +7,9 @@
 #include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_DefaultSerialComm.hpp>
 #include <Tpetra_Core.hpp>
-#include <Tpetra_Export.hpp>
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
-#include <Tpetra_MultiVector.hpp>
 #include <algorithm>
-#include <map>
 #include <numeric>
 
 namespace grip {
@@ -20,7 +17,6 @@ namespace grip {
 using LO = int;
 using GO = long long;
 using Map = Tpetra::Map<LO, GO>;
-using MV = Tpetra::MultiVector<double, LO, GO>;
 
 namespace {
 // Gathers to rank 0 (output, checkpoints) by MPI_Gatherv of each rank's owned rows: rank 0
@@ -31,48 +27,56 @@ struct RootGather {
   std::vector<int> gid;             // global id of each received row (rank 0)
   int rows = 0;                     // this rank's rows: its first `rows` local entries
 };
+
+// One neighbour rank of the ghost exchange: the local nodes whose values go to it and come
+// from it, each list in increasing global id, so that both sides agree on the order.
+struct Neighbour {
+  int rank = 0;
+  std::vector<int> owned;          // this rank's owned nodes the neighbour holds as ghosts
+  std::vector<int> ghosts;         // this rank's ghosts the neighbour owns
+  std::vector<double> send, recv;  // message buffers, kept between calls
+};
 }  // namespace
 
 struct NodeExchange::Impl {
   Teuchos::RCP<const Teuchos::Comm<int>> comm;
-  // owned/overlap: the interface nodes only (owned-shared, and owned-shared + ghosts)
-  Teuchos::RCP<const Map> owned, overlap;
-  Teuchos::RCP<Tpetra::Import<LO, GO>> import_ghosts;
-  Teuchos::RCP<Tpetra::Export<LO, GO>> export_owned;
-  std::map<int, Teuchos::RCP<MV>> owned_mv, overlap_mv;  // by component count
   int num_owned = 0, num_local = 0, num_elems = 0;
-  std::vector<int> iface;  // local ids: owned-shared first (n_iface_owned of them), then ghosts
-  int n_iface_owned = 0;
+  std::vector<Neighbour> nbr;         // in increasing rank
+  std::vector<MPI_Request> requests;  // receives, then sends: 2 per neighbour
   std::vector<double> reduce_buffer;
   RootGather root_nodes, root_elems;
   MPI_Comm raw_comm = MPI_COMM_SELF;
 
-  MV& owned_vec(int nc) {
-    auto& p = owned_mv[nc];
-    if (p.is_null()) p = Teuchos::rcp(new MV(owned, nc));
-    return *p;
-  }
-  MV& overlap_vec(int nc) {
-    auto& p = overlap_mv[nc];
-    if (p.is_null()) p = Teuchos::rcp(new MV(overlap, nc));
-    return *p;
+  // One message each way per neighbour: the rows `out` of the arrays (all components of the
+  // first array, then of the second, ...) are sent, the neighbour's rows are received and
+  // handed to unpack(neighbour, message) in increasing neighbour rank (a fixed order of the
+  // sums on the owners). No allocation once the buffers have grown to the largest message.
+  template <class Unpack>
+  void transfer(bool to_ghosts, std::initializer_list<double*> arrays, int nc, Unpack unpack) {
+    const int nb = static_cast<int>(nbr.size());
+    const size_t width = arrays.size() * size_t(nc);
+    for (int k = 0; k < nb; ++k) {
+      Neighbour& n = nbr[k];
+      n.recv.resize((to_ghosts ? n.ghosts : n.owned).size() * width);
+      MPI_Irecv(n.recv.data(), static_cast<int>(n.recv.size()), MPI_DOUBLE, n.rank, 0, raw_comm,
+                &requests[k]);
+    }
+    for (int k = 0; k < nb; ++k) {
+      Neighbour& n = nbr[k];
+      const std::vector<int>& out = to_ghosts ? n.owned : n.ghosts;
+      n.send.resize(out.size() * width);
+      double* b = n.send.data();
+      for (int i : out)
+        for (const double* a : arrays)
+          for (int c = 0; c < nc; ++c) *b++ = a[size_t(nc) * i + c];
+      MPI_Isend(n.send.data(), static_cast<int>(n.send.size()), MPI_DOUBLE, n.rank, 0, raw_comm,
+                &requests[nb + k]);
+    }
+    MPI_Waitall(nb, requests.data(), MPI_STATUSES_IGNORE);
+    for (int k = 0; k < nb; ++k) unpack(nbr[k], nbr[k].recv.data());
+    MPI_Waitall(nb, requests.data() + nb, MPI_STATUSES_IGNORE);
   }
 };
-
-namespace {
-// [n][nc] row-major local entries `ids` <-> Tpetra's column-major view (entry k of the view is
-// local node ids[k])
-void copy_in(MV& mv, const double* data, const int* ids, int n, int nc) {
-  auto v = mv.getLocalViewHost(Tpetra::Access::OverwriteAll);
-  for (int k = 0; k < n; ++k)
-    for (int c = 0; c < nc; ++c) v(k, c) = data[size_t(nc) * (ids ? ids[k] : k) + c];
-}
-void copy_out(MV& mv, double* data, const int* ids, int n, int nc) {
-  auto v = mv.getLocalViewHost(Tpetra::Access::ReadOnly);
-  for (int k = 0; k < n; ++k)
-    for (int c = 0; c < nc; ++c) data[size_t(nc) * (ids ? ids[k] : k) + c] = v(k, c);
-}
-}  // namespace
 
 namespace {
 Teuchos::RCP<const Teuchos::Comm<int>> make_comm(bool serial) {
@@ -95,20 +99,53 @@ NodeExchange::NodeExchange(const LocalMesh& mesh, bool serial) : impl_(new Impl)
   m.num_local = mesh.num_local();
   m.num_elems = static_cast<int>(mesh.elem_gid.size());
   if (size_ == 1) return;
-  const auto inv = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
-  // Only interface nodes take part in the ghost exchange: an owned node no other rank uses
-  // keeps its value, so the per-step copies are over the partition boundary, not the mesh.
-  m.iface = mesh.interface;
-  for (int i : m.iface) m.n_iface_owned += i < mesh.num_owned;
-  std::vector<GO> iface_gid;
-  for (int i : m.iface) iface_gid.push_back(mesh.node_gid[i]);
-  m.owned = Teuchos::rcp(
-      new Map(inv, Teuchos::ArrayView<const GO>(iface_gid.data(), m.n_iface_owned), 0, m.comm));
-  m.overlap = Teuchos::rcp(new Map(inv, Teuchos::ArrayView<const GO>(iface_gid), 0, m.comm));
-  m.import_ghosts = Teuchos::rcp(new Tpetra::Import<LO, GO>(m.owned, m.overlap));
-  m.export_owned = Teuchos::rcp(new Tpetra::Export<LO, GO>(m.overlap, m.owned));
   m.raw_comm =
       *Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(m.comm, true)->getRawMpiComm();
+  // Who needs what, from Tpetra: the map of the owned interface nodes (owned nodes that are
+  // ghosts elsewhere) names each ghost's owner, and the Import from it to the interface nodes
+  // (owned + ghosts) lists which owned rows go to which rank. The values then move by one
+  // MPI message per neighbour and direction (pack, Isend/Irecv, unpack): only the partition
+  // boundary is copied, with no per-call setup.
+  const auto inv = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  const std::vector<int>& iface = mesh.interface;  // owned interface nodes first, then ghosts
+  int n_owned_iface = 0;
+  for (int i : iface) n_owned_iface += i < mesh.num_owned;
+  std::vector<GO> gid;
+  for (int i : iface) gid.push_back(mesh.node_gid[i]);
+  auto owned = Teuchos::rcp(
+      new Map(inv, Teuchos::ArrayView<const GO>(gid.data(), n_owned_iface), 0, m.comm));
+  auto overlap = Teuchos::rcp(new Map(inv, Teuchos::ArrayView<const GO>(gid), 0, m.comm));
+  Tpetra::Import<LO, GO> import(owned, overlap);
+  std::vector<std::pair<int, int>> to_send, to_recv;  // (rank, local node)
+  const auto exp_lid = import.getExportLIDs();
+  const auto exp_pid = import.getExportPIDs();
+  for (size_t k = 0; k < size_t(exp_lid.size()); ++k)
+    to_send.emplace_back(exp_pid[k], iface[exp_lid[k]]);
+  const int n_ghost = static_cast<int>(iface.size()) - n_owned_iface;
+  std::vector<GO> ghost_gid(gid.begin() + n_owned_iface, gid.end());
+  std::vector<int> ghost_pid(n_ghost);
+  owned->getRemoteIndexList(Teuchos::ArrayView<const GO>(ghost_gid),
+                            Teuchos::ArrayView<int>(ghost_pid));
+  for (int k = 0; k < n_ghost; ++k) to_recv.emplace_back(ghost_pid[k], iface[n_owned_iface + k]);
+  auto by_rank_then_gid = [&](const std::pair<int, int>& a, const std::pair<int, int>& b) {
+    return a.first != b.first ? a.first < b.first
+                              : mesh.node_gid[a.second] < mesh.node_gid[b.second];
+  };
+  std::sort(to_send.begin(), to_send.end(), by_rank_then_gid);
+  std::sort(to_recv.begin(), to_recv.end(), by_rank_then_gid);
+  auto neighbour = [&](int rank) -> Neighbour& {
+    auto it = std::lower_bound(m.nbr.begin(), m.nbr.end(), rank,
+                               [](const Neighbour& n, int r) { return n.rank < r; });
+    if (it == m.nbr.end() || it->rank != rank) {
+      it = m.nbr.insert(it, Neighbour{});
+      it->rank = rank;
+    }
+    return *it;
+  };
+  for (const auto& [r, i] : to_send) neighbour(r).owned.push_back(i);
+  for (const auto& [r, i] : to_recv) neighbour(r).ghosts.push_back(i);
+  m.requests.resize(2 * m.nbr.size());
+
   auto setup_root = [&](RootGather& g, const std::vector<long long>& gids, int rows) {
     g.rows = rows;
     if (rank_ == 0) g.counts.resize(size_);
@@ -131,14 +168,11 @@ NodeExchange::~NodeExchange() = default;
 
 void NodeExchange::sum_to_owned(double* data, int nc) {
   if (size_ == 1) return;
-  auto& m = *impl_;
-  MV& ov = m.overlap_vec(nc);
-  MV& ow = m.owned_vec(nc);
-  const int n = static_cast<int>(m.iface.size());
-  copy_in(ov, data, m.iface.data(), n, nc);
-  ow.putScalar(0.0);
-  ow.doExport(ov, *m.export_owned, Tpetra::ADD);
-  copy_out(ow, data, m.iface.data(), m.n_iface_owned, nc);
+  // the ghosts' contributions go to their owners and are added there
+  impl_->transfer(false, {data}, nc, [&](const Neighbour& n, const double* msg) {
+    for (int i : n.owned)
+      for (int c = 0; c < nc; ++c) data[size_t(nc) * i + c] += *msg++;
+  });
 }
 
 void NodeExchange::owned_to_ghosts(double* data, int nc) {
@@ -147,30 +181,11 @@ void NodeExchange::owned_to_ghosts(double* data, int nc) {
 
 void NodeExchange::owned_to_ghosts(std::initializer_list<double*> arrays, int nc) {
   if (size_ == 1) return;
-  auto& m = *impl_;
-  const int na = static_cast<int>(arrays.size());
-  MV& ov = m.overlap_vec(na * nc);
-  MV& ow = m.owned_vec(na * nc);
-  const int n = static_cast<int>(m.iface.size()), no = m.n_iface_owned;
-  {
-    auto v = ow.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    int col = 0;
-    for (const double* a : arrays) {
-      for (int k = 0; k < no; ++k)
-        for (int c = 0; c < nc; ++c) v(k, col + c) = a[size_t(nc) * m.iface[k] + c];
-      col += nc;
-    }
-  }
-  ov.doImport(ow, *m.import_ghosts, Tpetra::INSERT);
-  // the ghosts are the overlap map's rows no .. n-1 (rows 0 .. no-1 are the owned shared nodes;
-  // a rank with both is one in the middle of 3 or more)
-  auto v = ov.getLocalViewHost(Tpetra::Access::ReadOnly);
-  int col = 0;
-  for (double* a : arrays) {
-    for (int k = no; k < n; ++k)
-      for (int c = 0; c < nc; ++c) a[size_t(nc) * m.iface[k] + c] = v(k, col + c);
-    col += nc;
-  }
+  impl_->transfer(true, arrays, nc, [&](const Neighbour& n, const double* msg) {
+    for (int i : n.ghosts)
+      for (double* a : arrays)
+        for (int c = 0; c < nc; ++c) a[size_t(nc) * i + c] = *msg++;
+  });
 }
 
 namespace {

@@ -1,10 +1,11 @@
 #pragma once
-// NodeExchange: the ghost exchange between ranks over Tpetra. The owned map holds each rank's
-// owned nodes, the overlap map its owned + ghost nodes (the local numbering of LocalMesh);
-// Export(overlap -> owned, ADD) assembles forces and masses, Import(owned -> overlap) copies
-// the owners' values to the ghosts; the gathers to rank 0 (output) are MPI_Gatherv calls. Tpetra
-// and MPI live only in exchange.cpp; callers pass flat [local node][ncomp] arrays. On one rank
-// every call is a no-op (no copies).
+// NodeExchange: the ghost exchange between ranks. Set up with Tpetra (a map of the owned
+// interface nodes names each ghost's owner, an Import lists which owned values each rank
+// needs); each step's values then move by one MPI message per neighbour and direction:
+// sum_to_owned adds the ghosts' entries (forces, masses) to their owners, owned_to_ghosts
+// copies the owners' values (positions, velocities) to the ghosts. The gathers to rank 0
+// (output) are MPI_Gatherv calls. Tpetra and MPI live only in exchange.cpp; callers pass flat
+// [local node][ncomp] arrays. On one rank every call is a no-op (no copies).
 #include <initializer_list>
 #include <memory>
 #include <utility>

@@ -1,7 +1,8 @@
 // src/parallel — how the mesh is spread over MPI ranks. partition.hpp: elements split by
 // recursive coordinate bisection of their centroids, nodes owned by the lowest rank that uses
-// them, local numbering with owned nodes first and ghosts after. exchange.hpp: the Tpetra maps
-// and Import/Export that sum forces onto owners and copy owned values to ghosts.
+// them, local numbering with owned nodes first and ghosts after. exchange.hpp: the exchange
+// (set up with Tpetra, run by MPI messages) that sums forces onto owners and copies owned
+// values to ghosts.
 #pragma once
 
 #include <array>
