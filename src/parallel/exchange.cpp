@@ -47,10 +47,11 @@ struct NodeExchange::Impl {
   RootGather root_nodes, root_elems;
   MPI_Comm raw_comm = MPI_COMM_SELF;
 
-  // One message each way per neighbour: the rows `out` of the arrays (all components of the
-  // first array, then of the second, ...) are sent, the neighbour's rows are received and
-  // handed to unpack(neighbour, message) in increasing neighbour rank (a fixed order of the
-  // sums on the owners). No allocation once the buffers have grown to the largest message.
+  // One message each way per neighbour: to_ghosts sends the owned rows the neighbour holds as
+  // ghosts (else the ghost rows it owns), node by node the components of the first array, then
+  // of the second, ...; the neighbour's message is handed to unpack(neighbour, message), the
+  // neighbours in increasing rank (a fixed order of the sums on the owners). No allocation once
+  // the buffers have grown to the largest message.
   template <class Unpack>
   void transfer(bool to_ghosts, std::initializer_list<double*> arrays, int nc, Unpack unpack) {
     const int nb = static_cast<int>(nbr.size());
