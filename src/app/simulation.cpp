@@ -1068,11 +1068,10 @@ RunResult Simulation::run() {
       sums[13] = ctot_.table_clamped;
     }
     sums[14] = elem_.viscoelastic_dissipation;
-    ex_->sum(sums, 15);
     // the third entry: the stop signal of this rank (see `stopping`), at no extra message
     double cmax[3] = {contact_ ? ctot_.max_pressure : 0.0, contact_ ? ctot_.max_penetration : 0.0,
                       double(stop_signal())};
-    ex_->max(cmax, 3);
+    ex_->sum_and_max(sums, 15, cmax, 3);  // one reduction for both
     if (contact_) {
       res_.wlf_clamps += sums[12];
       res_.table_clamps += sums[13];

@@ -10,6 +10,7 @@
 #include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace grip {
@@ -46,6 +47,18 @@ struct NodeExchange::Impl {
   std::vector<double> reduce_buffer;
   RootGather root_nodes, root_elems;
   MPI_Comm raw_comm = MPI_COMM_SELF;
+  // sum_and_max's reduction and its block type (rebuilt when the block size changes)
+  MPI_Op sum_max_op = MPI_OP_NULL;
+  MPI_Datatype sum_max_type = MPI_DATATYPE_NULL;
+  int sum_max_type_size = 0;
+
+  ~Impl() {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (finalized) return;
+    if (sum_max_type_size > 0) MPI_Type_free(&sum_max_type);
+    if (sum_max_op != MPI_OP_NULL) MPI_Op_free(&sum_max_op);
+  }
 
   // One message each way per neighbour: to_ghosts sends the owned rows the neighbour holds as
   // ghosts (else the ghost rows it owns), node by node the components of the first array, then
@@ -219,6 +232,48 @@ const double* NodeExchange::gather_elements(const double* data, int nc, std::vec
   if (size_ == 1) return data;
   gather_rows(impl_->root_elems, impl_->raw_comm, rank_, size_, data, nc, out);
   return out.data();
+}
+
+namespace {
+// The reduction of sum_and_max: each element is one contiguous block [ns, ns sums, maxima], the
+// block size from the datatype (a block is never split between calls).
+void sum_then_max(void* in, void* inout, int* len, MPI_Datatype* type) {
+  int bytes = 0;
+  MPI_Type_size(*type, &bytes);
+  const int n = bytes / static_cast<int>(sizeof(double));
+  for (int e = 0; e < *len; ++e) {
+    const double* a = static_cast<const double*>(in) + size_t(e) * n;
+    double* b = static_cast<double*>(inout) + size_t(e) * n;
+    const int ns = static_cast<int>(a[0]);
+    for (int i = 1; i <= ns; ++i) b[i] += a[i];
+    // a NaN on any rank stays NaN (the callers' finiteness checks see it on every rank)
+    for (int i = ns + 1; i < n; ++i)
+      if (std::isnan(a[i]) || a[i] > b[i]) b[i] = a[i];
+  }
+}
+}  // namespace
+
+void NodeExchange::sum_and_max(double* sums, int ns, double* maxima, int nm) const {
+  if (size_ == 1) return;
+  auto& m = *impl_;
+  const int n = 1 + ns + nm;
+  auto& buf = m.reduce_buffer;
+  buf.resize(2 * size_t(n));
+  double* in = buf.data();
+  double* out = buf.data() + n;
+  in[0] = ns;
+  std::copy(sums, sums + ns, in + 1);
+  std::copy(maxima, maxima + nm, in + 1 + ns);
+  if (m.sum_max_type_size != n) {
+    if (m.sum_max_type_size > 0) MPI_Type_free(&m.sum_max_type);
+    MPI_Type_contiguous(n, MPI_DOUBLE, &m.sum_max_type);
+    MPI_Type_commit(&m.sum_max_type);
+    m.sum_max_type_size = n;
+  }
+  if (m.sum_max_op == MPI_OP_NULL) MPI_Op_create(&sum_then_max, 1, &m.sum_max_op);
+  MPI_Allreduce(in, out, 1, m.sum_max_type, m.sum_max_op, m.raw_comm);
+  std::copy(out + 1, out + 1 + ns, sums);
+  std::copy(out + 1 + ns, out + n, maxima);
 }
 
 void NodeExchange::sum(double* v, int n) const {

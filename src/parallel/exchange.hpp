@@ -42,6 +42,8 @@ class NodeExchange {
   /// Reductions over all ranks (in place).
   void sum(double* values, int n) const;
   void max(double* values, int n) const;
+  /// sum(sums, ns) and max(maxima, nm) in one reduction (one synchronisation of the ranks).
+  void sum_and_max(double* sums, int ns, double* maxima, int nm) const;
   void min(double* values, int n) const;
 
  private:
