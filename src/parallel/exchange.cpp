@@ -11,7 +11,6 @@
 #include <Tpetra_Map.hpp>
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace grip {
 

@@ -8,8 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
+#include <cstdio>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "mesh/mesh.hpp"
