@@ -7,6 +7,8 @@
 #   timers = (elements_s + exchange_s + update_s) / (steps * elements)   (rank 0's timers; leaves
 #            out the untimed parts of the step: zeroing f, damping, reductions, history)
 #   kernel = elements_s / (steps * elements)
+#   loop   = (steps_s - output_s) / (steps * elements)   (the time loop without its output, from
+#            rank 0's timers of the same run: no second run whose noise would enter)
 # in microseconds per element-cycle, and the peak memory: the sum over the ranks of the maximum
 # resident set size (/usr/bin/time -v) minus that of the same scene on a 2 x 2 x 1 mesh with the
 # same number of ranks (libraries, MPI, Trilinos), divided by the elements = bytes per element.
@@ -73,7 +75,8 @@ import json, sys
 s = json.load(open(sys.argv[1]))
 t = s.get("timers", {})
 assert s["status"] == "ok", s.get("message")
-print(s["steps"], s["wall_time_s"], t["elements_s"], t["exchange_s"], t["update_s"], t["output_s"])
+print(s["steps"], s["wall_time_s"], t["elements_s"], t["exchange_s"], t["update_s"], t["output_s"],
+      t.get("steps_s", float("nan")))
 EOF
 }
 
@@ -107,11 +110,11 @@ for r in $(seq "$REPEAT"); do
       run_one "$d" "$np" "${sets[@]}" "$@"
       load0=$(wait_quiet)
       run_one "$d.setup" "$np" "${sets[@]}" --set "scene.time.end=$SETUP_END" "$@"
-      read -r st wall el ex up out < <(json "$d")
-      read -r st0 wall0 _ _ _ _ < <(json "$d.setup")
+      read -r st wall el ex up out loop < <(json "$d")
+      read -r st0 wall0 _ _ _ _ _ < <(json "$d.setup")
       kb=$(rss_kb "$d")
-      echo "#   run $r: $form np=$np load=$load/$load0 steps=$st wall=$wall elements=$el exchange=$ex update=$up output=$out setup-run wall=$wall0 (steps $st0) rss=${kb}kB" >&2
-      echo "$form $np $r $st $wall $el $ex $up $st0 $wall0 $kb ${base[$np]}" >>"$results"
+      echo "#   run $r: $form np=$np load=$load/$load0 steps=$st wall=$wall elements=$el exchange=$ex update=$up output=$out steps=$loop setup-run wall=$wall0 (steps $st0) rss=${kb}kB" >&2
+      echo "$form $np $r $st $wall $el $ex $up $st0 $wall0 $kb ${base[$np]} $loop $out" >>"$results"
     done
   done
 done
@@ -121,36 +124,39 @@ import statistics, sys
 rows = [l.split() for l in open(sys.argv[1])]
 ne, forms, ranks = int(sys.argv[2]), sys.argv[3].split(), [int(x) for x in sys.argv[4].split()]
 runs = {}
-for f, np_, r, st, wall, el, ex, up, st0, wall0, kb, base in rows:
+for f, np_, r, st, wall, el, ex, up, st0, wall0, kb, base, loop, out in rows:
     st, st0 = int(st), int(st0)
-    wall, el, ex, up, wall0 = (float(x) for x in (wall, el, ex, up, wall0))
+    wall, el, ex, up, wall0, loop, out = (float(x) for x in (wall, el, ex, up, wall0, loop, out))
     runs.setdefault((f, int(np_)), {})[int(r)] = dict(
         steps=st, wall=wall, uw=1e6 * wall / (st * ne),
         us=1e6 * (wall - wall0) / ((st - st0) * ne), ut=1e6 * (el + ex + up) / (st * ne),
-        uk=1e6 * el / (st * ne), kb=int(kb), base=int(base))
-print("| formulation | ranks | steps |   wall s |  us wall |  us step | us timer | us kernel |"
-      "   RSS MB | B/element |")
-print("|----------|-------|-------|----------|----------|----------|----------|-----------|"
-      "----------|-----------|")
+        uk=1e6 * el / (st * ne), ul=1e6 * (loop - out) / (st * ne), kb=int(kb), base=int(base))
+print("| formulation | ranks | steps |   wall s |  us wall |  us step |  us loop | us timer |"
+      " us kernel |   RSS MB | B/element |")
+print("|----------|-------|-------|----------|----------|----------|----------|----------|"
+      "-----------|----------|-----------|")
 for f in forms:
     for n in ranks:
         rr = list(runs[(f, n)].values())
         m = lambda k: min(x[k] for x in rr)
         kb = m("kb")
         print(f"| {f:<8} | {n:5d} | {rr[0]['steps']:5d} | {m('wall'):8.3f} | {m('uw'):8.3f} | "
-              f"{m('us'):8.3f} | {m('ut'):8.3f} | {m('uk'):9.3f} | {kb / 1024:8.1f} | "
+              f"{m('us'):8.3f} | {m('ul'):8.3f} | {m('ut'):8.3f} | {m('uk'):9.3f} | {kb / 1024:8.1f} | "
               f"{round((kb - rr[0]['base']) * 1024 / ne):9d} |")
 if len(ranks) > 1:
     print()
     print("| formulation | ranks | speed-up of the whole step: median of paired runs | "
-          "ratio of the minima |")
-    print("|----------|-------|------|------|")
+          "ratio of the minima | the same from the time loop (us loop): median | minima |")
+    print("|----------|-------|------|------|------|------|")
     for f in forms:
         one = runs[(f, ranks[0])]
         for n in ranks[1:]:
             other = runs[(f, n)]
             ratios = [one[r]["us"] / other[r]["us"] for r in one if r in other]
             mins = min(x["us"] for x in one.values()) / min(x["us"] for x in other.values())
-            print(f"| {f:<8} | {n:5d} | {statistics.median(ratios):.2f} | {mins:.2f} |")
+            lr = [one[r]["ul"] / other[r]["ul"] for r in one if r in other]
+            lm = min(x["ul"] for x in one.values()) / min(x["ul"] for x in other.values())
+            print(f"| {f:<8} | {n:5d} | {statistics.median(ratios):.2f} | {mins:.2f} | "
+                  f"{statistics.median(lr):.2f} | {lm:.2f} |")
 EOF
 echo "# work directory: $WORK"

@@ -986,6 +986,7 @@ RunResult Simulation::run() {
   // update. A run stops at most two steps after the signal reached any one rank.
   int stopping = 0;
 
+  t_steps_.start();
   for (;; ++ls_.step) {
     const bool final = ls_.t >= t_end * (1 - 1e-12);
     const bool stop = stopping != 0 && !final;  // a signal in the last step lets it finish
@@ -1109,8 +1110,10 @@ RunResult Simulation::run() {
     // positions u(n+1)
     advance_positions(dt);
   }
+  t_steps_.stop();
   clamp_warnings();
   finish_result();
+  rank_timers();
   res_.dt_min = ls_.dt_min;
   res_.dt_max = ls_.dt_max;
   return res_;
@@ -1125,7 +1128,8 @@ void Simulation::finish_result() {
                  {"exchange_s", t_exchange_.totalElapsedTime()},
                  {"update_s", t_update_.totalElapsedTime()},
                  {"output_s", t_output_.totalElapsedTime()},
-                 {"contact_s", t_contact_.totalElapsedTime()}};
+                 {"contact_s", t_contact_.totalElapsedTime()},
+                 {"steps_s", t_steps_.totalElapsedTime()}};
   if (contact_) {
     double area_s = 0;
     for (const auto& p : pairs_) area_s += p.pair->area_seconds();
@@ -1135,6 +1139,22 @@ void Simulation::finish_result() {
     res_.timers["thermal_s"] = t_thermal_.totalElapsedTime();
     res_.thermal = thermal_->stats();
   }
+}
+
+// Every rank's timers (summary.json "rank_timers", on more than one rank): where the ranks
+// wait for each other. One sum over a rank-by-timer table; every rank reaches it after the loop.
+void Simulation::rank_timers() {
+  const int n = ex_->size();
+  if (n < 2) return;
+  std::vector<std::string> names;
+  for (const auto& [k, v] : res_.timers.items()) names.push_back(k);
+  const int nt = static_cast<int>(names.size());
+  std::vector<double> table(static_cast<size_t>(nt) * n, 0.0);
+  for (int k = 0; k < nt; ++k) table[size_t(k) * n + ex_->rank()] = res_.timers[names[k]];
+  ex_->sum(table.data(), nt * n);
+  for (int k = 0; k < nt; ++k)
+    res_.rank_timers[names[k]] =
+        std::vector<double>(table.begin() + k * n, table.begin() + (k + 1) * n);
 }
 
 namespace {
@@ -1154,6 +1174,7 @@ Json summary_of(const RunResult& r, const Json& scene, const std::string& status
   s["max_energy_error"] = r.max_energy_error;
   s["added_mass_kg"] = r.added_mass;
   s["timers"] = r.timers;
+  if (!r.rank_timers.empty()) s["rank_timers"] = r.rank_timers;
   if (!r.thermal.empty()) s["thermal"] = r.thermal;
   // the run's own error indicators, beside its run time
   Json ind = {{"energy_error", r.max_energy_error},

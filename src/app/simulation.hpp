@@ -35,6 +35,7 @@ struct RunResult {
   double added_mass = 0.0;
   int ranks = 1;
   Json timers = Json::object();
+  Json rank_timers = Json::object();  ///< every rank's timers (more than one rank)
   Json thermal = Json::object();  ///< CVODE statistics and energy closure (thermal scenes)
   // error indicators of the run (summary.json "indicators")
   double max_penetration = 0;      ///< largest contact penetration / face length

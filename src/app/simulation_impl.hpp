@@ -119,6 +119,7 @@ class Simulation {
   double read_checkpoint();
   void fail(const std::string& what);
   void finish_result();
+  void rank_timers();
   std::vector<ContactPair*> contact_pointers() const {
     std::vector<ContactPair*> v;
     for (const auto& p : pairs_) v.push_back(p.pair.get());
@@ -179,7 +180,7 @@ class Simulation {
   int last_decile_ = -1;  ///< progress lines: the tenth of time.end of the last line
   std::chrono::steady_clock::time_point wall0_, last_progress_, last_line_;
   Teuchos::Time t_elements_{"elements"}, t_exchange_{"exchange"}, t_update_{"update"},
-      t_output_{"output"}, t_contact_{"contact"}, t_thermal_{"thermal"};
+      t_output_{"output"}, t_contact_{"contact"}, t_thermal_{"thermal"}, t_steps_{"steps"};
 };
 
 }  // namespace grip

@@ -197,7 +197,11 @@ std::vector<OutputEntry> build() {
   add(kS, "restarted_from.directory", "", "Directory of that checkpoint.");
   add(kS, "timers.<name>", "s",
       "Wall time of a part of the step: elements_s, contact_s (contact_areas_s inside it), "
-      "exchange_s, update_s, output_s, thermal_s.");
+      "exchange_s, update_s, output_s, thermal_s; steps_s is the whole time loop (every step "
+      "with its output and checkpoints, without the set-up).");
+  add(kS, "rank_timers.<name>", "s",
+      "The same timers of every rank, in rank order (on more than one rank): a rank that waits "
+      "for the others has the larger exchange_s.");
   add(kS, "indicators.energy_error", "1", "max_energy_error again, beside the others.");
   add(kS, "indicators.max_penetration_per_face_length", "1",
       "Largest contact penetration over the characteristic length of the node's faces.");

@@ -237,6 +237,16 @@ TEST_P(RanksMatch, HistoryEqualsOneRank) {
     EXPECT_EQ(s.at("ranks").get<int>(), ranks);
     EXPECT_EQ(s.at("status").get<std::string>(), "ok");
     EXPECT_TRUE(std::filesystem::exists(dist.output_dir + "/fields.h5"));
+    // every rank's timers, one entry per rank; the time loop holds the element loop
+    const auto& rt = s.at("rank_timers");
+    ASSERT_EQ(rt.at("elements_s").size(), size_t(ranks));
+    ASSERT_EQ(rt.at("steps_s").size(), size_t(ranks));
+    EXPECT_EQ(rt.at("steps_s")[0].get<double>(), s.at("timers").at("steps_s").get<double>());
+    for (int r = 0; r < ranks; ++r) {
+      EXPECT_GT(rt.at("elements_s")[r].get<double>(), 0.0) << "rank " << r;
+      EXPECT_GE(rt.at("steps_s")[r].get<double>(), rt.at("elements_s")[r].get<double>());
+    }
+    EXPECT_TRUE(one.rank_timers.empty());  // the serial reference has none
   }
 }
 
