@@ -146,6 +146,19 @@ const std::vector<double>& Probes::sample(const NodalFields& nf, double w_prev,
   return values_;
 }
 
+void Probes::means(const double* values, double* out) const {
+  const size_t P = names_.size();
+  std::fill(out, out + kValues * P, 0.0);
+  std::vector<int> count(P, 0);
+  for (size_t k = 0; k < gid_.size(); ++k) {
+    const int p = probe_[k];
+    ++count[p];
+    for (int c = 0; c < kValues; ++c) out[kValues * p + c] += values[kValues * k + c];
+  }
+  for (size_t p = 0; p < P; ++p)
+    for (int c = 0; c < kValues; ++c) out[kValues * p + c] /= count[p];
+}
+
 Json Probes::summary() const {
   return summary_;
 }

@@ -33,6 +33,10 @@ class Probes {
   int size() const { return static_cast<int>(gid_.size()); }
   const std::string& probe_name(int k) const { return names_[probe_[k]]; }
   long long node(int k) const { return gid_[k]; }
+  /// the probes' names, in the order of means()
+  const std::vector<std::string>& names() const { return names_; }
+  /// out[p][kValues]: the mean over probe p's nodes of values ([size()][kValues], from sample)
+  void means(const double* values, double* out) const;
 
   /// The contact pairs whose slave nodes the probes may be (call once, after they are built).
   void attach(const std::vector<ContactPair*>& pairs);

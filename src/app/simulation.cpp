@@ -660,6 +660,7 @@ void Simulation::emit_history(std::vector<double>& row, double w_prev, bool last
               : nullptr;
   if (!exact_) {
     res_.history.push_back(row);
+    if (pv) keep_probe_means(pv);
     if (history_) history_->write_row(row);
     if (probe_file_) probe_file_->write(ls_.t, pv);
     while (ls_.next_hist <= ls_.t + 1e-9 * h_int_) ls_.next_hist += h_int_;
@@ -689,7 +690,14 @@ void Simulation::emit_history(std::vector<double>& row, double w_prev, bool last
     if (history_) history_->write_row(h);
     res_.history.push_back(std::move(h));
     if (probe_file_) probe_file_->write(r.t, v + H);
+    if (probes_) keep_probe_means(v + H);
   }
+}
+
+// The probes' means of one history row into the result (RunResult::probe_history).
+void Simulation::keep_probe_means(const double* values) {
+  res_.probe_history.emplace_back(Probes::kValues * probes_->names().size());
+  probes_->means(values, res_.probe_history.back().data());
 }
 
 void Simulation::setup_output_choices() {
@@ -701,6 +709,7 @@ void Simulation::setup_output_choices() {
                                        scene_.at("thermal").at("initial_temperature"));
     probes_->attach(contact_pointers());
     res_.probes = probes_->summary();
+    res_.probe_names = probes_->names();
   }
   if (out.at("exact_times").get<bool>()) {
     double h = out.at("history_interval");

@@ -36,7 +36,7 @@ struct RunResult {
   int ranks = 1;
   Json timers = Json::object();
   Json rank_timers = Json::object();  ///< every rank's timers (more than one rank)
-  Json thermal = Json::object();  ///< CVODE statistics and energy closure (thermal scenes)
+  Json thermal = Json::object();      ///< CVODE statistics and energy closure (thermal scenes)
   // error indicators of the run (summary.json "indicators")
   double max_penetration = 0;      ///< largest contact penetration / face length
   double max_hourglass_share = 0;  ///< largest hourglass / internal energy (from step 100)
@@ -50,6 +50,11 @@ struct RunResult {
   double wlf_clamps = 0, table_clamps = 0;
   /// output.probes: per probe its node set, or its point and the node chosen (summary.json)
   Json probes = Json::object();
+  /// output.probes in memory: the probes' names, and per history row (the rows of `history`)
+  /// the mean over each probe's nodes of its values, [probe][ux uy uz vx vy vz contact_pressure
+  /// slip_rate surface_temperature] (what a study takes with quantity.probe)
+  std::vector<std::string> probe_names;
+  std::vector<std::vector<double>> probe_history;
 
   /// Value of a column in the last row (throws if the column does not exist).
   double final_value(const std::string& column) const;

@@ -108,6 +108,8 @@ class Simulation {
   /// result: as they are, or at the multiples of the interval (exact_times); last: the row of
   /// the last step (time.end or a stop), written at its own time too
   void emit_history(std::vector<double>& row, double w_prev, bool last);
+  /// the probes' means of one history row (values: [probe node][Probes::kValues]) into res_
+  void keep_probe_means(const double* values);
   void progress(bool last, double t_end, double dt_next);
   void warn(const std::string& text);
   void advance_positions(double dt);

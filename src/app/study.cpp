@@ -1,14 +1,17 @@
 #include "app/study.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 
 #include "app/convergence.hpp"
+#include "app/probes.hpp"
 #include "app/simulation.hpp"
 #include "common/error.hpp"
 #include "fmt/format.h"
@@ -133,15 +136,37 @@ Json validate_study(Json s) {
   }
   if (!s.contains("quantity")) throw InputError("study.quantity: required ({column: NAME})");
   Json& q = s["quantity"];
-  only_keys(q, "study.quantity", {"column", "at", "from", "to", "offset", "scale", "name"});
+  only_keys(q, "study.quantity",
+            {"column", "probe", "at", "from", "to", "offset", "scale", "name"});
+  // probe: the column is one of a probe's values (probes.csv), its mean over the probe's nodes
+  if (q.contains("probe") &&
+      (!q.at("probe").is_string() || q.at("probe").get<std::string>().empty()))
+    throw InputError(fmt::format(
+        "study.quantity.probe: must be the name of a probe of scene.output.probes (got {})",
+        describe(q.at("probe"))));
   if (!q.contains("column") || !q.at("column").is_string())
-    throw InputError("study.quantity.column: required (a history.csv column)");
+    throw InputError(q.contains("probe")
+                         ? "study.quantity.column: required (a probes.csv value: ux, uy, uz, vx, "
+                           "vy, vz, contact_pressure, slip_rate, surface_temperature)"
+                         : "study.quantity.column: required (a history.csv column)");
+  if (q.contains("probe")) {
+    const auto& c = Probes::columns();
+    const std::string col = q.at("column");
+    if (std::find(c.begin() + 3, c.end(), col) == c.end())
+      throw InputError(fmt::format(
+          "study.quantity.column: '{}' is not a probe value (with quantity.probe: ux, uy, uz, "
+          "vx, vy, vz, contact_pressure, slip_rate, surface_temperature)",
+          col));
+  }
   // scale: a derived quantity proportional to the column (e.g. a displacement 2 W / (p A) from
   // an energy W), named by `name` in the table and the plot
   if (!q.contains("scale")) q["scale"] = 1.0;
   if (number(q, "scale", "study.quantity") == 0.0)
     throw InputError("study.quantity.scale: must not be 0");
-  if (!q.contains("name")) q["name"] = q.at("column");
+  if (!q.contains("name"))
+    q["name"] = q.contains("probe")
+                    ? q.at("probe").get<std::string>() + "." + q.at("column").get<std::string>()
+                    : q.at("column").get<std::string>();
   if (!q.at("name").is_string() || q.at("name").get<std::string>().empty())
     throw InputError(fmt::format("study.quantity.name: must be a non-empty text (got {})",
                                  describe(q.at("name"))));
@@ -224,6 +249,7 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
   const Json& sweep = st.at("sweep");
   const Json& q = st.at("quantity");
   const std::string column = q.at("column"), at = q.at("at"), name = q.at("name");
+  const std::string probe = q.value("probe", std::string());
   const double from = q.at("from"), to = q.at("to"), offset = q.at("offset"), scale = q.at("scale");
   const size_t n = sweep.begin()->size();
   const std::vector<std::string> shown = varying_keys(sweep);
@@ -258,21 +284,38 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
       const RunResult r = run_scene(scenes[i], o);
       row.wall = r.wall_time_s;
       row.steps = r.steps;
-      int c = -1;
-      for (size_t k = 0; k < r.columns.size(); ++k)
-        if (r.columns[k] == column) c = static_cast<int>(k);
-      if (c < 0)
-        throw InputError(fmt::format(
-            "study.quantity.column: '{}' is not a history column of the scene", column));
       const int ct = r.column("time");
+      // value(h): the quantity's column in history row h (or the probe's mean of that row)
+      std::function<double(size_t)> value;
+      if (probe.empty()) {
+        int c = -1;
+        for (size_t k = 0; k < r.columns.size(); ++k)
+          if (r.columns[k] == column) c = static_cast<int>(k);
+        if (c < 0)
+          throw InputError(fmt::format(
+              "study.quantity.column: '{}' is not a history column of the scene", column));
+        value = [&r, c](size_t h) { return r.history[h][c]; };
+      } else {
+        const auto p = std::find(r.probe_names.begin(), r.probe_names.end(), probe);
+        if (p == r.probe_names.end())
+          throw InputError(fmt::format(
+              "study.quantity.probe: '{}' is not a probe of the scene (scene.output.probes)",
+              probe));
+        const auto& pc = Probes::columns();
+        const size_t at_value =
+            Probes::kValues * size_t(p - r.probe_names.begin()) +
+            size_t(std::find(pc.begin() + 3, pc.end(), column) - pc.begin() - 3);
+        value = [&r, at_value](size_t h) { return r.probe_history[h][at_value]; };
+      }
       if (at == "final") {
-        row.value = r.history.back()[c];
+        row.value = value(r.history.size() - 1);
       } else {
         double acc = at == "mean" ? 0.0 : at == "max" ? -INFINITY : INFINITY;
         int m = 0;
-        for (const auto& h : r.history) {
-          if (h[ct] < from || h[ct] > to) continue;
-          acc = at == "mean" ? acc + h[c] : at == "max" ? std::max(acc, h[c]) : std::min(acc, h[c]);
+        for (size_t h = 0; h < r.history.size(); ++h) {
+          if (r.history[h][ct] < from || r.history[h][ct] > to) continue;
+          const double x = value(h);
+          acc = at == "mean" ? acc + x : at == "max" ? std::max(acc, x) : std::min(acc, x);
           ++m;
         }
         if (m == 0)
@@ -369,6 +412,7 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
     Json meta = {{"title", st.at("title")},
                  {"quantity", name},
                  {"column", column},
+                 {"probe", probe.empty() ? Json() : Json(probe)},
                  {"scale", scale},
                  {"offset", offset},
                  {"varying_keys", shown},

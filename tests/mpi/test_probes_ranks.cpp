@@ -6,6 +6,7 @@
 // serial communicator, then the distributed one.
 #include <gtest/gtest.h>
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Tpetra_Core.hpp>
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/probes.hpp"
 #include "app/simulation.hpp"
 #include "mesh/mesh.hpp"
 #include "parallel/partition.hpp"
@@ -92,6 +94,16 @@ TEST(ProbesRanks, TwoRanksWriteTheRowsOfOne) {
     EXPECT_EQ(r.ranks, 2);
     EXPECT_EQ(r.probes["on_rank_1"]["node"].get<long long>(), node);
     EXPECT_EQ(r.probes["on_rank_1"]["distance"].get<double>(), 0.0);
+    // the probes' means kept for studies: a row per history row, the same on both ranks
+    ASSERT_EQ(r.probe_history.size(), r.history.size());
+    ASSERT_EQ(r.probe_names, (std::vector<std::string>{"base", "on_rank_1"}));
+    double sum = 0;
+    for (const auto& row : r.probe_history)
+      for (double x : row) sum += std::abs(x);
+    double lo = 0, hi = 0;
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, 1, &sum, &lo);
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, 1, &sum, &hi);
+    EXPECT_EQ(lo, hi) << "the probes' means differ between the ranks";
     if (comm->getRank() != 0) continue;
     const auto a = read_csv(one / "probes.csv"), b = read_csv(two / "probes.csv");
     ASSERT_EQ(a.size(), b.size());
@@ -124,6 +136,21 @@ TEST(ProbesRanks, TwoRanksWriteTheRowsOfOne) {
       }
     }
     EXPECT_TRUE(pressed);
+    // the means against probes.csv of the 2-rank run (12 printed digits): the base probe's uz
+    // (its 49 nodes) and the rank-1 node's contact pressure, in the last history row
+    double uz = 0, p1 = 0;
+    int nb = 0;
+    const std::string last_time = b.back()[0];
+    for (size_t q = 1; q < b.size(); ++q) {
+      if (b[q][0] != last_time) continue;
+      if (b[q][1] == "base") uz += std::stod(b[q][5]), ++nb;
+      if (b[q][1] == "on_rank_1") p1 = std::stod(b[q][9]);
+    }
+    ASSERT_EQ(nb, 49);
+    const auto& m = r.probe_history.back();
+    EXPECT_NEAR(m[2], uz / nb, 1e-11 * std::abs(uz / nb) + 1e-15);
+    EXPECT_NEAR(m[grip::Probes::kValues + 6], p1, 1e-11 * p1);
+    EXPECT_GT(p1, 1e5);
     for (int g = 0; g < 6; ++g) EXPECT_LE(worst[g], 1e-10) << "quantity group " << g;
     std::printf(
         "probes.csv, 2 ranks against 1 (%s): worst relative difference u %.2g, v %.2g, "

@@ -325,8 +325,19 @@ TEST(Study, InputErrorsNameTheKey) {
     scene.mesh.cells: ["[1,1,10]"]
   quantity: {column: time, factor: 2}
 )")),
-            "study.quantity.factor: unknown key (expected one of: column, at, from, to, offset, "
-            "scale, name)");
+            "study.quantity.factor: unknown key (expected one of: column, probe, at, from, to, "
+            "offset, scale, name)");
+  EXPECT_EQ(input_error(write_study("e13.yaml", R"(  sweep:
+    scene.mesh.cells: ["[1,1,10]"]
+  quantity: {probe: tip, column: internal_energy}
+)")),
+            "study.quantity.column: 'internal_energy' is not a probe value (with quantity.probe: "
+            "ux, uy, uz, vx, vy, vz, contact_pressure, slip_rate, surface_temperature)");
+  EXPECT_EQ(input_error(write_study("e14.yaml", R"(  sweep:
+    scene.mesh.cells: ["[1,1,10]"]
+  quantity: {probe: 3, column: uz}
+)")),
+            "study.quantity.probe: must be the name of a probe of scene.output.probes (got 3)");
   // a swept value the scene schema refuses stops the study before any run
   const std::string bad = write_study("e6.yaml", R"(  sweep:
     scene.time.dt_safety: [0.5, 2.0]
@@ -340,4 +351,63 @@ TEST(Study, InputErrorsNameTheKey) {
     EXPECT_NE(std::string(e.what()).find("scene.time.dt_safety"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(kDir / "e6_out" / "run_0"));
+}
+
+// quantity.probe: the quantity is one of a probe's values, averaged over the probe's nodes. The
+// bar's driven end moves at 0.01 m/s exactly, so the mean uz of its 4 nodes at the end is
+// 0.01 t_end to rounding, and a `mean` over a window is 0.01 times the mean time of its rows;
+// the far end is at rest until the wave arrives (c = 100 m/s over 0.1 m: 1 ms) and has moved
+// by 0.01 (t_end - 1 ms) at the end. An unknown probe is an input error naming the key.
+TEST(Study, ProbeQuantityIsTheMeanOverTheProbesNodes) {
+  const std::string sweep = R"(  sweep:
+    scene.mesh.cells: ["[1,1,50]", "[1,1,100]"]
+    scene.output.probes: [&p {base: {nodes: bottom}, far_end: {at: [0, 0, 0.1]}}, *p]
+)";
+  const std::string base =
+      write_study("probe_base.yaml", sweep + R"(  quantity: {probe: base, column: uz}
+  reference: {type: analytic, value: 1.8e-5}
+)");
+  ASSERT_EQ(grip::run_study(base, (kDir / "probe_base_out").string(), true), 0);
+  const auto a = read_csv(kDir / "probe_base_out" / "study.csv");
+  ASSERT_EQ(a.size(), 3u);
+  for (size_t i = 1; i < 3; ++i) {
+    EXPECT_EQ(a[i][5], "base.uz");  // label, the two swept keys, wall_time_s, steps, quantity
+    // the driven end: a prescribed velocity, exact to the rounding of t (1e-12 of the value)
+    EXPECT_NEAR(std::stod(a[i][6]), 1.8e-5, 1e-12 * 1.8e-5) << a[i][0];
+  }
+  // a mean over the window [0.5, 1.5] ms of the far end, against the rows of probes.csv
+  const std::string far = write_study(
+      "probe_far.yaml",
+      sweep +
+          R"(  quantity: {probe: far_end, column: uz, at: mean, from: 5.0e-4, to: 1.5e-3, name: far uz}
+)");
+  ASSERT_EQ(grip::run_study(far, (kDir / "probe_far_out").string(), true), 0);
+  const auto b = read_csv(kDir / "probe_far_out" / "study.csv");
+  ASSERT_EQ(b.size(), 3u);
+  for (size_t i = 1; i < 3; ++i) {
+    const auto rows =
+        read_csv(kDir / "probe_far_out" / ("run_" + std::to_string(i - 1)) / "probes.csv");
+    double sum = 0;
+    int m = 0;
+    for (size_t q = 1; q < rows.size(); ++q) {
+      const double t = std::stod(rows[q][0]);
+      if (rows[q][1] != "far_end" || t < 5e-4 || t > 1.5e-3) continue;
+      sum += std::stod(rows[q][5]);
+      ++m;
+    }
+    ASSERT_GT(m, 50);          // a row at the first step past each 1e-5 s: 74 of them
+    EXPECT_GT(sum / m, 1e-7);  // not vacuous: the wave has reached the far end in the window
+    // probes.csv prints 12 digits; the study's value is the mean of the unrounded values
+    EXPECT_NEAR(std::stod(b[i][6]), sum / m, 1e-10 * std::abs(sum / m)) << b[i][0];
+  }
+  const std::string unknown =
+      write_study("probe_unknown.yaml", sweep + R"(  quantity: {probe: tip, column: uz}
+)");
+  try {
+    grip::run_study(unknown, (kDir / "probe_unknown_out").string(), true);
+    ADD_FAILURE() << "no error";
+  } catch (const grip::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "study.quantity.probe: 'tip' is not a probe of the scene (scene.output.probes)");
+  }
 }
