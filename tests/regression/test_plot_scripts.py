@@ -172,6 +172,27 @@ check(len(rows) == 6 and all(x["quantity"] == "work (uJ)" and abs(float(x["value
                              for x in rows) and len(meta.get("convergence", [])) == 2,
       f"grip study on 2 ranks: scaled, named quantity and two series "
       f"({[(x['quantity'], x['value']) for x in rows]})")
+# quantity.probe on 2 ranks: the far end of the bar (a node of the last rank) has the value of
+# the 1-rank study to the agreement of the mechanics over ranks (1e-10)
+pstudy = os.path.join(work, "wave_probe.yaml")
+with open(pstudy, "w") as f:
+    f.write(textwrap.dedent(f"""\
+        study:
+          scene: {src}/inputs/studies/scenes/wave_1d.yaml
+          sweep:
+            scene.mesh.cells: ["[1,1,50]", "[1,1,100]"]
+            scene.output.probes: [{{far_end: {{at: [0, 0, 0.1]}}}}, {{far_end: {{at: [0, 0, 0.1]}}}}]
+          quantity: {{probe: far_end, column: uz, at: final}}
+        """))
+values = {}
+for n in (1, 2):
+    cmd = [grip, "study", pstudy, "--output", f"{work}/probe_study_{n}"]
+    r = sh(cmd if n == 1 else [mpiexec, "-np", "2"] + cmd)
+    values[n] = ([float(x["value"]) for x in csv.DictReader(open(f"{work}/probe_study_{n}/study.csv"))]
+                 if r.returncode == 0 else [])
+check(len(values[1]) == 2 and len(values[2]) == 2 and min(values[1]) > 1e-6 and
+      all(abs(a - b) <= 1e-10 * abs(a) for a, b in zip(values[1], values[2])),
+      f"grip study with quantity.probe: 2 ranks give the values of 1 ({values})")
 os.remove(f"{work}/study/study.png")
 r = sh([f"{scripts}/plot_study", f"{work}/study"])
 check(r.returncode == 0 and os.path.isfile(f"{work}/study/study.png"),
