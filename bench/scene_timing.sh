@@ -18,6 +18,8 @@
 #   bench/scene_timing.sh                    # reduced, fbar, full; 1 and 2 ranks; 3 repetitions
 #   REPEAT=5 FORMS="reduced" RANKS="1 2" bench/scene_timing.sh
 #   CELLS=40,40,20 GRIP=build/grip bench/scene_timing.sh --set scene.time.end=2.4e-3
+#   PIN=1 bench/scene_timing.sh   # 1-rank runs pinned to one CPU (taskset), CPU 0 and 1 in
+#                                 # turn over the repetitions; N-rank runs bound to cores
 # Extra arguments are passed to every `grip run` (after the script's own --set).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -29,6 +31,8 @@ FORMS="${FORMS:-reduced fbar full}"
 RANKS="${RANKS:-1 2}"
 REPEAT="${REPEAT:-3}"
 SETUP_END="${SETUP_END:-1.0e-5}"  # time.end of the set-up run (3 steps)
+PIN="${PIN:-0}"                   # 1: pin the runs to CPUs (see above)
+pin_cpu=0                         # the CPU of the next 1-rank run with PIN=1
 QUIET_WAIT="${QUIET_WAIT:-120}"   # seconds to wait, before each run, for no other runnable process
 WORK="${WORK:-$(mktemp -d /tmp/grip_scene_timing.XXXXXX)}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -45,9 +49,13 @@ run_one() {
   local cmd=(sh -c 'exec /usr/bin/time -v -o "$0/time.${OMPI_COMM_WORLD_RANK:-0}" "$@"' "$dir"
              "$GRIP" run "$SCENE" --output "$dir" "$@")
   if [ "$np" -eq 1 ]; then
-    "${cmd[@]}" >"$dir/stdout" 2>"$dir/stderr" || { cat "$dir/stderr" >&2; return 1; }
+    local pin=()
+    [ "$PIN" = 1 ] && pin=(taskset -c "$pin_cpu")
+    "${pin[@]}" "${cmd[@]}" >"$dir/stdout" 2>"$dir/stderr" || { cat "$dir/stderr" >&2; return 1; }
   else
-    mpirun --oversubscribe -np "$np" "${cmd[@]}" >"$dir/stdout" 2>"$dir/stderr" ||
+    local bind=(--oversubscribe)
+    [ "$PIN" = 1 ] && bind=(--bind-to core)
+    mpirun "${bind[@]}" -np "$np" "${cmd[@]}" >"$dir/stdout" 2>"$dir/stderr" ||
       { cat "$dir/stderr" >&2; return 1; }
   fi
 }
@@ -83,6 +91,7 @@ EOF
 echo "# grip $("$GRIP" --version 2>/dev/null | head -1), scene $SCENE, cells $CELLS ($NE elements)"
 echo "# $(uptime)"
 echo "# $REPEAT repetitions, minimum reported; us = microseconds per element-cycle"
+[ "$PIN" = 1 ] && echo "# PIN=1: 1-rank runs on CPU 0, 1, ... in turn (taskset), N ranks --bind-to core"
 
 # baseline memory per rank count: the same scene on a 2 x 2 x 1 mesh
 declare -A base
@@ -102,6 +111,7 @@ done
 results="$WORK/results.txt"
 : >"$results"
 for r in $(seq "$REPEAT"); do
+  pin_cpu=$(((r - 1) % $(nproc)))
   for form in $FORMS; do
     sets=(--set "scene.mesh.cells=[$cx,$cy,$cz]" --set "scene.element.formulation=$form")
     for np in $RANKS; do
