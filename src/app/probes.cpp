@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -81,6 +82,7 @@ Probes::Probes(const Json& probes, const Mesh& mesh, const LocalMesh& lm, double
       gid_.push_back(g);
       local_.push_back(local_of[g]);
     }
+    node_count_.push_back(static_cast<int>(ids.size()));
   }
   pair_begin_.assign(gid_.size() + 1, 0);
   values_.assign(kValues * gid_.size(), 0.0);
@@ -146,17 +148,26 @@ const std::vector<double>& Probes::sample(const NodalFields& nf, double w_prev,
   return values_;
 }
 
+int Probes::value_index(const std::string& name) {
+  const auto& c = columns();
+  const auto it = std::find(c.begin() + (c.size() - kValues), c.end(), name);
+  return it == c.end() ? -1 : static_cast<int>(it - c.end()) + kValues;
+}
+
+std::string Probes::value_names() {
+  const auto& c = columns();
+  std::string text;
+  for (size_t i = c.size() - kValues; i < c.size(); ++i) text += (text.empty() ? "" : ", ") + c[i];
+  return text;
+}
+
 void Probes::means(const double* values, double* out) const {
   const size_t P = names_.size();
   std::fill(out, out + kValues * P, 0.0);
-  std::vector<int> count(P, 0);
-  for (size_t k = 0; k < gid_.size(); ++k) {
-    const int p = probe_[k];
-    ++count[p];
-    for (int c = 0; c < kValues; ++c) out[kValues * p + c] += values[kValues * k + c];
-  }
+  for (size_t k = 0; k < gid_.size(); ++k)
+    for (int c = 0; c < kValues; ++c) out[kValues * probe_[k] + c] += values[kValues * k + c];
   for (size_t p = 0; p < P; ++p)
-    for (int c = 0; c < kValues; ++c) out[kValues * p + c] /= count[p];
+    for (int c = 0; c < kValues; ++c) out[kValues * p + c] /= node_count_[p];
 }
 
 Json Probes::summary() const {

@@ -20,8 +20,12 @@ class Probes {
   /// Values per probe node and row: ux uy uz vx vy vz contact_pressure slip_rate
   /// surface_temperature.
   static constexpr int kValues = 9;
-  /// The columns of probes.csv.
+  /// The columns of probes.csv: time, probe, node, then the kValues values.
   static const std::vector<std::string>& columns();
+  /// The index among the kValues values of the value named `name` (ux ... surface_temperature),
+  /// or -1; value_names(): those names, comma-separated (for messages).
+  static int value_index(const std::string& name);
+  static std::string value_names();
 
   /// From scene.output.probes (validated; may be empty). Throws InputError naming the probe's
   /// key path: both or neither of `nodes` and `at`, an unknown or empty node set, a name that
@@ -55,6 +59,7 @@ class Probes {
   std::vector<std::string> names_;
   Json summary_ = Json::object();
   // per probe node
+  std::vector<int> node_count_;  ///< per probe: its number of nodes
   std::vector<int> probe_;       ///< index into names_
   std::vector<long long> gid_;   ///< global node id
   std::vector<int> local_;       ///< local id on this rank if owned here, else -1

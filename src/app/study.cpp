@@ -145,19 +145,14 @@ Json validate_study(Json s) {
         "study.quantity.probe: must be the name of a probe of scene.output.probes (got {})",
         describe(q.at("probe"))));
   if (!q.contains("column") || !q.at("column").is_string())
-    throw InputError(q.contains("probe")
-                         ? "study.quantity.column: required (a probes.csv value: ux, uy, uz, vx, "
-                           "vy, vz, contact_pressure, slip_rate, surface_temperature)"
-                         : "study.quantity.column: required (a history.csv column)");
-  if (q.contains("probe")) {
-    const auto& c = Probes::columns();
-    const std::string col = q.at("column");
-    if (std::find(c.begin() + 3, c.end(), col) == c.end())
-      throw InputError(fmt::format(
-          "study.quantity.column: '{}' is not a probe value (with quantity.probe: ux, uy, uz, "
-          "vx, vy, vz, contact_pressure, slip_rate, surface_temperature)",
-          col));
-  }
+    throw InputError(
+        q.contains("probe")
+            ? "study.quantity.column: required (a probes.csv value: " + Probes::value_names() + ")"
+            : "study.quantity.column: required (a history.csv column)");
+  if (q.contains("probe") && Probes::value_index(q.at("column")) < 0)
+    throw InputError(
+        fmt::format("study.quantity.column: '{}' is not a probe value (with quantity.probe: {})",
+                    q.at("column").get<std::string>(), Probes::value_names()));
   // scale: a derived quantity proportional to the column (e.g. a displacement 2 W / (p A) from
   // an energy W), named by `name` in the table and the plot
   if (!q.contains("scale")) q["scale"] = 1.0;
@@ -301,10 +296,8 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
           throw InputError(fmt::format(
               "study.quantity.probe: '{}' is not a probe of the scene (scene.output.probes)",
               probe));
-        const auto& pc = Probes::columns();
-        const size_t at_value =
-            Probes::kValues * size_t(p - r.probe_names.begin()) +
-            size_t(std::find(pc.begin() + 3, pc.end(), column) - pc.begin() - 3);
+        const size_t at_value = Probes::kValues * size_t(p - r.probe_names.begin()) +
+                                size_t(Probes::value_index(column));
         value = [&r, at_value](size_t h) { return r.probe_history[h][at_value]; };
       }
       if (at == "final") {
