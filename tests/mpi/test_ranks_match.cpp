@@ -116,6 +116,27 @@ grip::Json block_scene(const std::string& formulation) {
     s["time"]["end"] = 0.004;
     return s;
   }
+  if (formulation == "linear_elastic_tapered" || formulation == "mooney_rivlin_tapered") {
+    // the sliding block as a tapered block graded towards the road, with the other two
+    // materials: linear elastic with the default element, Mooney-Rivlin with assumed_strain.
+    // To 1.5 ms, the end of the road's ramp: from 1.7 ms on this block's sliding amplifies
+    // any round-off (the histories of 1 and 2 ranks part by 1e-13, 1e-10 and 1e-3 of their
+    // columns' largest values at 1.7, 2.0 and 2.2 ms, and so do two 1-rank runs whose road
+    // speeds differ by 2e-14 relative), so that a later row would compare the amplification,
+    // not the exchange.
+    grip::Json s = sliding_scene("pcam");
+    s["time"]["end"] = 0.0015;
+    s["mesh"] = grip::Json::parse(R"({"generator": "tapered_block", "size": [0.02, 0.02, 0.005],
+        "top_size": [0.014, 0.016], "cells": [6, 6, 3], "z_grading": 2.0})");
+    if (formulation == "linear_elastic_tapered") {
+      s["material"] = grip::Json::parse(R"({"model": "linear_elastic", "E": 3.0e6, "nu": 0.49})");
+    } else {
+      s["material"] = grip::Json::parse(
+          R"({"model": "mooney_rivlin", "C10": 0.4e6, "C01": 0.1e6, "bulk_modulus": 50e6})");
+      s["element"] = grip::Json::parse(R"({"formulation": "assumed_strain"})");
+    }
+    return s;
+  }
   if (formulation == "contact_pcam") return sliding_scene("pcam");
   if (formulation == "contact_nodal") return sliding_scene("nodal");
   if (formulation.find("_top") != std::string::npos) return loaded_scene(formulation);
@@ -254,6 +275,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, RanksMatch,
                          ::testing::Values("reduced", "fbar", "contact_pcam", "contact_nodal",
                                            "pressure_top", "velocity_top", "displacement_top",
                                            "two_parts", "two_pairs", "spinning_body",
-                                           "membrane_tube"));
+                                           "membrane_tube", "linear_elastic_tapered",
+                                           "mooney_rivlin_tapered"));
 
 }  // namespace
