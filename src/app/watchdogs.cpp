@@ -27,11 +27,15 @@ std::string Watchdogs::inversion(long long element, double J, int step, double t
 
 std::string Watchdogs::penetration(double worst, long long node, int step, double t) const {
   if (!(worst > penetration_)) return "";
+  // at step 0 nothing has moved yet: the body starts inside the master, no penalty would help
+  const char* hint =
+      step == 0 ? "the body starts inside the master: check the rigid surface's point, normal or "
+                  "radius, and that the mesh lies on its outer side"
+                : "raise scene.contact.penalty_scale";
   return fmt::format(
       "node {} penetrates the master by {:.3g} of its face length, above "
-      "scene.watchdog.penetration = {:.3g}, at step {}, t = {:.6g} s (raise "
-      "contact.penalty_scale)",
-      node, worst, penetration_, step, t);
+      "scene.watchdog.penetration = {:.3g}, at step {}, t = {:.6g} s ({})",
+      node, worst, penetration_, step, t, hint);
 }
 
 std::string Watchdogs::clamps(double wlf, double table, int step, double t) const {

@@ -70,6 +70,18 @@ TEST(Watchdogs, PenetrationOfASoftPenalty) {
   EXPECT_NE(m.find("penetrates the master by"), std::string::npos) << m;
   EXPECT_NE(m.find("scene.watchdog.penetration = 0.5"), std::string::npos) << m;
   EXPECT_NE(m.find("node "), std::string::npos) << m;
+  EXPECT_NE(m.find("(raise scene.contact.penalty_scale)"), std::string::npos) << m;
+}
+
+// A road placed above the block's bottom: the block starts inside the master, and the message
+// says so instead of asking for a stiffer penalty.
+TEST(Watchdogs, PenetrationAtTheStart) {
+  grip::Json s = load("high_load");
+  s["rigid_surfaces"]["road"]["point"] = grip::Json::parse("[0, 0, 0.004]");
+  const std::string m = failure(s);
+  std::printf("%s\n", m.c_str());
+  EXPECT_NE(m.find("at step 0, t = 0 s (the body starts inside the master"), std::string::npos)
+      << m;
 }
 
 TEST(Watchdogs, SurfaceTemperature) {
