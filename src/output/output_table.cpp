@@ -207,7 +207,9 @@ std::vector<OutputEntry> build() {
       "Largest contact penetration over the characteristic length of the node's faces.");
   add(kS, "indicators.max_hourglass_share", "1",
       "Largest hourglass_energy / internal_energy (from step 100 on).");
-  add(kS, "indicators.cvode_est_local_error", "1", "CVODE's last estimated local error (thermal).");
+  add(kS, "indicators.cvode_est_local_error", "1",
+      "CVODE's estimated local error of its last step, in the weighted RMS norm of its tolerances "
+      "(thermal.cvode rtol, atol): below 1, the step met them (thermal).");
   add(kS, "indicators.coupling_lag", "1",
       "Mean relative change of the frictional power between coupling intervals (thermal).");
   add(kS, "indicators.coupling_lag_max", "1", "Its largest value (thermal).");
