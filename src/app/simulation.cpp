@@ -391,6 +391,7 @@ void Simulation::compute_forces(bool energies) {
       p.tot = p.pair->apply(lm_.x0.data(), nf_.u.data(), nf_.v.data(), ls_.dt_prev, ls_.t,
                             T_node_.data(), nf_.f.data(),
                             [this](double* a, int nc) { ex_->sum_to_owned(a, nc); });
+    for (auto& p : pairs_) p.touched = p.touched || p.tot.normal_force > 0;
     ctot_ = pairs_.front().tot;
     for (size_t k = 1; k < pairs_.size(); ++k) {
       const ContactTotals& o = pairs_[k].tot;
@@ -894,6 +895,22 @@ void Simulation::scene_warnings() {
                     body_size_));
 }
 
+// At the end of a run: contact pairs that never touched (a slave surface that faces away from
+// the master, a master placed away from the body), one reduction over the ranks.
+void Simulation::contact_warnings() {
+  if (pairs_.empty()) return;
+  std::vector<double> touched(pairs_.size());
+  for (size_t k = 0; k < pairs_.size(); ++k) touched[k] = pairs_[k].touched ? 1.0 : 0.0;
+  ex_->max(touched.data(), static_cast<int>(touched.size()));
+  for (size_t k = 0; k < pairs_.size(); ++k)
+    if (touched[k] == 0.0)
+      warn(fmt::format(
+          "{}: no slave node touched the master in this run (check {}.slave and "
+          "the rigid surface's position)",
+          pairs_[k].name.empty() ? "scene.contact" : "scene.contact." + pairs_[k].name,
+          pairs_[k].name.empty() ? "scene.contact" : "scene.contact." + pairs_[k].name));
+}
+
 // At the end of a run: friction lookups that left the law's domain, with the domain.
 void Simulation::clamp_warnings() {
   // the counts are over all pairs: one line per kind, naming each pair of that kind
@@ -1120,6 +1137,7 @@ RunResult Simulation::run() {
     advance_positions(dt);
   }
   t_steps_.stop();
+  contact_warnings();
   clamp_warnings();
   finish_result();
   rank_timers();

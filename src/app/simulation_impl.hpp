@@ -88,6 +88,7 @@ class Simulation {
   void assemble();
   void assemble_mass();
   void history_columns();
+  void contact_warnings();
   void clamp_warnings();
   void scene_warnings();
   void open_outputs(double t_ckpt);
@@ -151,6 +152,7 @@ class Simulation {
     std::string name;  ///< "" for the single-pair form
     std::unique_ptr<ContactPair> pair;
     ContactTotals tot;
+    bool touched = false;  ///< a slave node of this rank carried a normal force in this run
   };
   std::vector<NamedPair> pairs_;
   ContactPair* contact_ = nullptr;

@@ -582,6 +582,29 @@ TEST(Cli, IgnoredKeysAndOddScenesWarn) {
   EXPECT_EQ(clean.err.find("warning:"), std::string::npos) << clean.err;
 }
 
+// A contact pair whose slave nodes never touch the master (here a road 1 m below the block)
+// warns at the end of the run, on stderr and in summary.json; the sliding example, whose block is
+// pressed onto the road from the first step, does not.
+TEST(Cli, ContactThatNeverTouchesWarns) {
+  const auto dir = test_dir("contact_warning");
+  const std::string slide = GRIP_SOURCE_DIR "/inputs/examples/block_slide.yaml";
+  const std::string w =
+      "scene.contact: no slave node touched the master in this run (check scene.contact.slave "
+      "and the rigid surface's position)";
+  const GripRun away = grip(dir, "run '" + slide +
+                                     "' --output away --set scene.time.end=2e-4 --set "
+                                     "scene.rigid_surfaces.road.point=[0,0,-1]");
+  EXPECT_EQ(away.rc, 0) << away.err;
+  EXPECT_NE(away.err.find("warning: " + w + "\n"), std::string::npos) << away.err;
+  const auto s = read_json(dir / "away" / "summary.json");
+  const auto listed = s.at("warnings").get<std::vector<std::string>>();
+  EXPECT_NE(std::find(listed.begin(), listed.end(), w), listed.end());
+  const GripRun pressed =
+      grip(dir, "run '" + slide + "' --output pressed --set scene.time.end=2e-4");
+  EXPECT_EQ(pressed.rc, 0) << pressed.err;
+  EXPECT_EQ(pressed.err.find("no slave node touched"), std::string::npos) << pressed.err;
+}
+
 // A prescribed spin that does not start at the spin of scene.initial_velocity (a table amplitude
 // that starts at 0 under a rolling start) warns: the body's spin would jump in the first step.
 // Within 1 % it does not, nor on a restart (which continues the checkpoint's spin).
