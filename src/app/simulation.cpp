@@ -265,7 +265,7 @@ void Simulation::assemble() {
       T0_ = cs.T0;
       T_node_.assign(lm_.num_local(), T0_);
     }
-    pairs_.push_back({name, std::move(cs.pair), {}});
+    pairs_.push_back({name, std::move(cs.pair), {}, false, pj.at("master").get<std::string>()});
   }
   if (!pairs_.empty()) contact_ = pairs_.front().pair.get();
   const Json& win = scene_.at("output").at("average_window");
@@ -902,13 +902,15 @@ void Simulation::contact_warnings() {
   std::vector<double> touched(pairs_.size());
   for (size_t k = 0; k < pairs_.size(); ++k) touched[k] = pairs_[k].touched ? 1.0 : 0.0;
   ex_->max(touched.data(), static_cast<int>(touched.size()));
-  for (size_t k = 0; k < pairs_.size(); ++k)
-    if (touched[k] == 0.0)
-      warn(fmt::format(
-          "{}: no slave node touched the master in this run (check {}.slave and "
-          "the rigid surface's position)",
-          pairs_[k].name.empty() ? "scene.contact" : "scene.contact." + pairs_[k].name,
-          pairs_[k].name.empty() ? "scene.contact" : "scene.contact." + pairs_[k].name));
+  for (size_t k = 0; k < pairs_.size(); ++k) {
+    if (touched[k] != 0.0) continue;
+    const std::string path =
+        pairs_[k].name.empty() ? "scene.contact" : "scene.contact." + pairs_[k].name;
+    warn(
+        fmt::format("{0}: no slave node touched the master in this run (check {0}.slave and "
+                    "the position of scene.rigid_surfaces.{1})",
+                    path, pairs_[k].master));
+  }
 }
 
 // At the end of a run: friction lookups that left the law's domain, with the domain.

@@ -153,6 +153,7 @@ class Simulation {
     std::unique_ptr<ContactPair> pair;
     ContactTotals tot;
     bool touched = false;  ///< a slave node of this rank carried a normal force in this run
+    std::string master;    ///< the rigid surface's name
   };
   std::vector<NamedPair> pairs_;
   ContactPair* contact_ = nullptr;

@@ -590,7 +590,7 @@ TEST(Cli, ContactThatNeverTouchesWarns) {
   const std::string slide = GRIP_SOURCE_DIR "/inputs/examples/block_slide.yaml";
   const std::string w =
       "scene.contact: no slave node touched the master in this run (check scene.contact.slave "
-      "and the rigid surface's position)";
+      "and the position of scene.rigid_surfaces.road)";
   const GripRun away = grip(dir, "run '" + slide +
                                      "' --output away --set scene.time.end=2e-4 --set "
                                      "scene.rigid_surfaces.road.point=[0,0,-1]");
