@@ -896,9 +896,10 @@ void Simulation::scene_warnings() {
 }
 
 // At the end of a run: contact pairs that never touched (a slave surface that faces away from
-// the master, a master placed away from the body), one reduction over the ranks.
+// the master, a master placed away from the body), one reduction over the ranks. Not for a run
+// stopped by a signal (the same on every rank): its pairs may touch after it stopped.
 void Simulation::contact_warnings() {
-  if (pairs_.empty()) return;
+  if (pairs_.empty() || res_.stop_signal != 0) return;
   std::vector<double> touched(pairs_.size());
   for (size_t k = 0; k < pairs_.size(); ++k) touched[k] = pairs_[k].touched ? 1.0 : 0.0;
   ex_->max(touched.data(), static_cast<int>(touched.size()));
