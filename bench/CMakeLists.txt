@@ -5,3 +5,7 @@ foreach(src ${bench_sources})
   add_executable(${n} ${src})
   target_link_libraries(${n} PRIVATE grip_app benchmark::benchmark)
 endforeach()
+# bench_host measures the host's vector units: the kernels' instruction set
+if(GRIP_ARCH)
+  target_compile_options(bench_host PRIVATE -march=${GRIP_ARCH})
+endif()

@@ -11,16 +11,17 @@
 # and reports the time loop (timers.steps_s - timers.output_s) in microseconds per
 # element-cycle. The ceiling of the 2-rank speed-up is  2 * us(full) / us(pair)  (the slower of
 # the pair); us(pair) / us(half) > 1 says the two CPUs share something (a physical core, cache
-# or memory bandwidth). The same is done for two loops of bench_hex8: BM_ClockEstimate (a chain
-# of dependent adds in registers: shares only the core) and BM_StreamTriad (arrays far larger
-# than the cache: shares the memory bandwidth).
+# or memory bandwidth). The same is done for three loops: bench_host's BM_FmaLatency and
+# BM_FmaThroughput (vector FMAs in registers, one dependent chain and twelve independent ones:
+# the second slows down if the two CPUs share one core's vector units) and bench_hex8's
+# BM_StreamTriad (arrays far larger than the cache: the memory bandwidth).
 #
 #   REPEAT=5 FORM=reduced bench/host_ceiling.sh
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 GRIP="${GRIP:-$root/build/grip}"
-BENCH="${BENCH:-$root/build/bench/bench_hex8}"
+BENCH="${BENCH:-$root/build/bench}"
 SCENE="$here/block_40x40x20.yaml"
 FORM="${FORM:-reduced}"
 REPEAT="${REPEAT:-3}"
@@ -46,10 +47,10 @@ print(f"{1e6 * (t['steps_s'] - t['output_s']) / (s['steps'] * int(sys.argv[2])):
 EOF
 }
 
-# bench_on CPU FILTER OUT: a pinned bench_hex8 loop in the background (JSON to OUT)
+# bench_on CPU PROGRAM FILTER OUT: a pinned benchmark loop in the background (JSON to OUT)
 bench_on() {
-  taskset -c "$1" "$BENCH" --benchmark_filter="$2" --benchmark_min_time=2 \
-    --benchmark_format=json >"$3" 2>/dev/null &
+  taskset -c "$1" "$BENCH/$2" --benchmark_filter="$3" --benchmark_min_time=2 \
+    --benchmark_format=json >"$4" 2>/dev/null &
 }
 # rate OUT: the benchmark's real time per iteration, ns
 rate() {
@@ -82,13 +83,15 @@ for name, g in (("median", statistics.median), ("minimum", min)):
           f"{g(col(lambda r: 2 * r[0] / r[2])):.2f} |")
 PY
 
-if [ -x "$BENCH" ]; then
+if [ -x "$BENCH/bench_host" ] && [ -x "$BENCH/bench_hex8" ]; then
   echo
   echo "| loop | ns alone (CPU 0) | ns pair (CPU 0, CPU 1) | pair / alone |"
   echo "|---|---|---|---|"
-  for filt in BM_ClockEstimate BM_StreamTriad; do
-    bench_on 0 "^$filt" "$WORK/$filt.alone.json"; wait
-    bench_on 0 "^$filt" "$WORK/$filt.a.json"; bench_on 1 "^$filt" "$WORK/$filt.b.json"; wait
+  for pf in bench_host:BM_FmaLatency bench_host:BM_FmaThroughput bench_hex8:BM_StreamTriad; do
+    prog=${pf%%:*} filt=${pf#*:}
+    bench_on 0 "$prog" "^$filt" "$WORK/$filt.alone.json"; wait
+    bench_on 0 "$prog" "^$filt" "$WORK/$filt.a.json"; bench_on 1 "$prog" "^$filt" "$WORK/$filt.b.json"
+    wait
     s=$(rate "$WORK/$filt.alone.json"); a=$(rate "$WORK/$filt.a.json"); b=$(rate "$WORK/$filt.b.json")
     python3 -c "
 s, a, b = $s, $a, $b

@@ -20,6 +20,17 @@
 #   CELLS=40,40,20 GRIP=build/grip bench/scene_timing.sh --set scene.time.end=2.4e-3
 #   PIN=1 bench/scene_timing.sh   # 1-rank runs pinned to one CPU (taskset), CPU 0 and 1 in
 #                                 # turn over the repetitions; N-rank runs bound to cores
+#   PROBE=1 bench/scene_timing.sh # before and after each run, time a probe loop on the CPUs
+#                                 # (below); a third table gives the speed-up of the runs made
+#                                 # while the host ran at full speed
+# Host probe (PROBE=1, needs build/bench/bench_host and 2 CPUs): bench_host's BM_FmaThroughput
+# (vector FMAs in registers, bound by the core's FMA pipes) for 0.2 s on CPU 0 alone, CPU 1
+# alone, then on both at once, before and after every run. The host's slow spells (a core
+# shared with another guest's thread, a lower clock) slow this loop as they slow the element
+# loops (docs/performance.md), and a pair near 2 times one alone means that the two CPUs were
+# one core's two hardware threads (the guest sees neither). A run counts as "full speed" when
+# the probes that concern it (1 rank: both CPUs alone; 2 ranks: the pair) took at most 1.15
+# times the fastest probe of the whole script, before and after it.
 # Extra arguments are passed to every `grip run` (after the script's own --set).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -33,6 +44,7 @@ REPEAT="${REPEAT:-3}"
 SETUP_END="${SETUP_END:-1.0e-5}"  # time.end of the set-up run (3 steps)
 PIN="${PIN:-0}"                   # 1: pin the runs to CPUs (see above)
 pin_cpu=0                         # the CPU of the next 1-rank run with PIN=1
+PROBE="${PROBE:-0}"               # 1: the host probe (see above)
 QUIET_WAIT="${QUIET_WAIT:-120}"   # seconds to wait, before each run, for no other runnable process
 WORK="${WORK:-$(mktemp -d /tmp/grip_scene_timing.XXXXXX)}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -73,6 +85,25 @@ wait_quiet() {
   cut -d' ' -f1 /proc/loadavg
 }
 
+# probe_fma CPU...: BM_FmaThroughput on the CPUs at once; prints the slowest real time, ms
+probe_fma() {
+  local c
+  for c in "$@"; do
+    taskset -c "$c" "$root/build/bench/bench_host" --benchmark_filter=Throughput \
+      --benchmark_min_time=0.2 --benchmark_format=json >"$WORK/probe.$c.json" 2>/dev/null &
+  done
+  wait
+  local files=()
+  for c in "$@"; do files+=("$WORK/probe.$c.json"); done
+  python3 -c "import json, sys; print(max(json.load(open(f))['benchmarks'][0]['real_time']
+                                       for f in sys.argv[1:]))" "${files[@]}"
+}
+# probe: "a0/a1/pair" probe times, ms; "-" without PROBE=1
+probe() {
+  [ "$PROBE" = 1 ] || { echo "-"; return; }
+  echo "$(probe_fma 0)/$(probe_fma 1)/$(probe_fma 0 1)"
+}
+
 # rss_kb DIR: sum over the ranks of the maximum resident set size, kB
 rss_kb() { awk '/Maximum resident set size/ {s += $NF} END {print s}' "$1"/time.*; }
 
@@ -92,6 +123,11 @@ echo "# grip $("$GRIP" --version 2>/dev/null | head -1), scene $SCENE, cells $CE
 echo "# $(uptime)"
 echo "# $REPEAT repetitions, minimum reported; us = microseconds per element-cycle"
 [ "$PIN" = 1 ] && echo "# PIN=1: 1-rank runs on CPU 0, 1, ... in turn (taskset), N ranks --bind-to core"
+
+if [ "$PROBE" = 1 ]; then
+  [ -x "$root/build/bench/bench_host" ] && [ "$(nproc)" -ge 2 ] ||
+    { echo "PROBE=1 needs build/bench/bench_host and 2 CPUs" >&2; exit 1; }
+fi
 
 # baseline memory per rank count: the same scene on a 2 x 2 x 1 mesh
 declare -A base
@@ -117,14 +153,16 @@ for r in $(seq "$REPEAT"); do
     for np in $RANKS; do
       d="$WORK/${form}_np${np}_$r"
       load=$(wait_quiet)
+      pb=$(probe)
       run_one "$d" "$np" "${sets[@]}" "$@"
+      pa=$(probe)
       load0=$(wait_quiet)
       run_one "$d.setup" "$np" "${sets[@]}" --set "scene.time.end=$SETUP_END" "$@"
       read -r st wall el ex up out loop < <(json "$d")
       read -r st0 wall0 _ _ _ _ _ < <(json "$d.setup")
       kb=$(rss_kb "$d")
-      echo "#   run $r: $form np=$np load=$load/$load0 steps=$st wall=$wall elements=$el exchange=$ex update=$up output=$out steps=$loop setup-run wall=$wall0 (steps $st0) rss=${kb}kB" >&2
-      echo "$form $np $r $st $wall $el $ex $up $st0 $wall0 $kb ${base[$np]} $loop $out" >>"$results"
+      echo "#   run $r: $form np=$np load=$load/$load0 steps=$st wall=$wall elements=$el exchange=$ex update=$up output=$out steps=$loop setup-run wall=$wall0 (steps $st0) rss=${kb}kB probe=$pb,$pa" >&2
+      echo "$form $np $r $st $wall $el $ex $up $st0 $wall0 $kb ${base[$np]} $loop $out $pb,$pa" >>"$results"
     done
   done
 done
@@ -134,13 +172,23 @@ import statistics, sys
 rows = [l.split() for l in open(sys.argv[1])]
 ne, forms, ranks = int(sys.argv[2]), sys.argv[3].split(), [int(x) for x in sys.argv[4].split()]
 runs = {}
-for f, np_, r, st, wall, el, ex, up, st0, wall0, kb, base, loop, out in rows:
+# host probes "a0/a1/pair,a0/a1/pair" (ms, before and after the run); '-' when not probed
+probe_ms = lambda p: [[float(x) for x in q.split("/")] for q in p.split(",")]
+probed_rows = [r[-1] for r in rows if "-" not in r[-1]]
+fastest = min((t for p in probed_rows for q in probe_ms(p) for t in q), default=None)
+def whole_cores(probes, np_):
+    if "-" in probes:
+        return None
+    return all((max(a0, a1) if np_ == 1 else pair) <= 1.15 * fastest
+               for a0, a1, pair in probe_ms(probes))
+for f, np_, r, st, wall, el, ex, up, st0, wall0, kb, base, loop, out, probes in rows:
     st, st0 = int(st), int(st0)
     wall, el, ex, up, wall0, loop, out = (float(x) for x in (wall, el, ex, up, wall0, loop, out))
     runs.setdefault((f, int(np_)), {})[int(r)] = dict(
         steps=st, wall=wall, uw=1e6 * wall / (st * ne),
         us=1e6 * (wall - wall0) / ((st - st0) * ne), ut=1e6 * (el + ex + up) / (st * ne),
-        uk=1e6 * el / (st * ne), ul=1e6 * (loop - out) / (st * ne), kb=int(kb), base=int(base))
+        uk=1e6 * el / (st * ne), ul=1e6 * (loop - out) / (st * ne), kb=int(kb), base=int(base),
+        whole=whole_cores(probes, int(np_)))
 print("| formulation | ranks | steps |   wall s |  us wall |  us step |  us loop | us timer |"
       " us kernel |   RSS MB | B/element |")
 print("|----------|-------|-------|----------|----------|----------|----------|----------|"
@@ -168,5 +216,28 @@ if len(ranks) > 1:
             lm = min(x["ul"] for x in one.values()) / min(x["ul"] for x in other.values())
             print(f"| {f:<8} | {n:5d} | {statistics.median(ratios):.2f} | {mins:.2f} | "
                   f"{statistics.median(lr):.2f} | {lm:.2f} |")
+probed = [x for v in runs.values() for x in v.values() if x["whole"] is not None]
+if len(ranks) > 1 and probed:
+    print()
+    print(f"Runs at the host's full speed (probes at most 1.15 times the fastest, {fastest:.2f} ms, "
+          "before and after the run):")
+    print()
+    print("| formulation | ranks | 1-rank runs at full speed | N-rank runs at full speed | "
+          "us loop 1 rank: median | N ranks: median | speed-up: median of pairs, both at full speed | "
+          "ratio of the medians | pairs |")
+    print("|----------|-------|------|------|------|------|------|------|------|")
+    for f in forms:
+        one = runs[(f, ranks[0])]
+        for n in ranks[1:]:
+            other = runs[(f, n)]
+            o1 = [x["ul"] for x in one.values() if x["whole"]]
+            on = [x["ul"] for x in other.values() if x["whole"]]
+            pr = [one[r]["ul"] / other[r]["ul"] for r in one
+                  if r in other and one[r]["whole"] and other[r]["whole"]]
+            med = lambda v: f"{statistics.median(v):.3f}" if v else "-"
+            rm = (f"{statistics.median(o1) / statistics.median(on):.2f}" if o1 and on else "-")
+            print(f"| {f:<8} | {n:5d} | {len(o1)} of {len(one)} | {len(on)} of {len(other)} | "
+                  f"{med(o1)} | {med(on)} | "
+                  f"{f'{statistics.median(pr):.2f}' if pr else '-'} | {rm} | {len(pr)} |")
 EOF
 echo "# work directory: $WORK"
