@@ -4,8 +4,9 @@
 //  - BM_FmaLatency: one chain; each FMA waits for the one before (4-5 cycles), so the loop
 //    runs at the core's clock and uses a fraction of its vector units.
 //  - BM_FmaThroughput: twelve chains, more than the core's FMA pipes can start in one
-//    latency (2 pipes x 4 cycles = 8), so the pipes, not the latency, bound it; it slows down when another thread shares the core's vector units (an SMT sibling
-//    of the host that the guest does not see), while BM_FmaLatency does not.
+//    latency (2 pipes x 4 cycles = 8), so the pipes, not the latency, bound it; it slows down when
+//    another thread shares the core's vector units (an SMT sibling of the host that the guest does
+//    not see), while BM_FmaLatency does not.
 //  - BM_L2Read: loads from the core's L2 (below).
 // Built with -march=${GRIP_ARCH} like the element kernels (8 AVX-512 lanes or 2 x 4 AVX2).
 // items_per_second = FMAs per second (one per lane).

@@ -3,6 +3,7 @@
 // formulation, computed by one ElementBlock (scene.materials + scene.parts; the single-part
 // form scene.material + scene.element is one part of all elements). Nodes shared by parts get
 // mass and force from each. Local element ids are those of the rank's LocalMesh.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +62,10 @@ class ElementParts {
   double wave_modulus(int element) const { return parts_[part_of_[element]].block->wave_modulus(); }
   double volume(int element) const {
     return parts_[part_of_[element]].block->volumes()[index_in_part_[element]];
+  }
+  /// the local nodes of a local element (hex8 order)
+  const std::array<int, 8>& nodes(int element) const {
+    return parts_[part_of_[element]].block->connectivity()[index_in_part_[element]];
   }
 
  private:

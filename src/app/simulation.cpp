@@ -432,6 +432,51 @@ double Simulation::stable_step() {
   return dts[0];
 }
 
+Watchdogs::StepSetter Simulation::step_setter(double dt_stable) {
+  Watchdogs::StepSetter by;
+  double best = elem_.dt_min;
+  ex_->min(&best, 1);
+  if (best > dt_stable * (1 + 1e-12)) {
+    by.other = dt_membrane_ <= dt_stable * (1 + 1e-12)
+                   ? "the cords of scene.membranes"
+                   : "the contact penalty springs (scene.contact penalty_scale)";
+    return by;
+  }
+  // the lowest global id among the elements with the smallest step, as for the first step
+  double id = elem_.dt_element >= 0 && elem_.dt_min == best
+                  ? -double(lm_.elem_gid[elem_.dt_element])
+                  : -1e300;
+  ex_->max(&id, 1);
+  by.element = static_cast<long long>(-id);
+  by.element_dt = best;
+  // its centre and the volume ratio of its centre Jacobian (sum_a x_a xi_a^T / 8), from its rank
+  double data[4] = {-1e300, -1e300, -1e300, -1e300};
+  if (elem_.dt_element >= 0 && lm_.elem_gid[elem_.dt_element] == by.element) {
+    static constexpr double kSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                           {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+    double Jx[3][3] = {}, JX[3][3] = {}, c[3] = {};
+    const auto& nodes = block_->nodes(elem_.dt_element);
+    for (int a = 0; a < 8; ++a)
+      for (int i = 0; i < 3; ++i) {
+        const double X = lm_.x0[3 * size_t(nodes[a]) + i];
+        const double x = X + nf_.u[3 * size_t(nodes[a]) + i];
+        c[i] += x / 8;
+        for (int k = 0; k < 3; ++k)
+          JX[i][k] += X * kSign[a][k] / 8, Jx[i][k] += x * kSign[a][k] / 8;
+      }
+    auto det = [](const double(&m)[3][3]) {
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+             m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    data[0] = c[0], data[1] = c[1], data[2] = c[2], data[3] = det(Jx) / det(JX);
+  }
+  ex_->max(data, 4);
+  for (int i = 0; i < 3; ++i) by.centre[i] = data[i];
+  by.J = data[3];
+  return by;
+}
+
 // The dissipation up to t(n) heats the surface over the interval just ended; the new
 // temperatures enter mu from the next step on. Then the temperature watchdog.
 void Simulation::thermal_sync() {
@@ -1038,6 +1083,11 @@ RunResult Simulation::run() {
       fail(watch_.inversion(lm_.elem_gid[elem_.inverted], elem_.inverted_J, ls_.step, ls_.t));
     // the step dt(n+1/2)
     const double dt_stable = stable_step();
+    // a collapsing stable step (the first step's dt_initial / safety is its stable step)
+    if (dt_fixed <= 0 && ls_.step > 0 &&
+        watch_.time_step_collapsed(dt_stable, res_.dt_initial / safety))
+      fail(watch_.time_step(dt_stable, res_.dt_initial / safety, step_setter(dt_stable), ls_.step,
+                            ls_.t));
     double dt = dt_fixed > 0 ? dt_fixed : safety * dt_stable;
     if (dt_fixed > 0 && dt_fixed > dt_stable && !ls_.warned_dt) {
       warn(fmt::format("scene.time.dt = {:.4g} s is above the stable step {:.4g} s", dt_fixed,

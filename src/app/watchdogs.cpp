@@ -11,7 +11,25 @@ Watchdogs::Watchdogs(const Json& w)
       penetration_(w.at("penetration")),
       wlf_clamps_(w.at("wlf_clamps").get<double>()),
       table_clamps_(w.at("table_clamps").get<double>()),
-      max_temperature_(w.at("max_temperature")) {}
+      max_temperature_(w.at("max_temperature")),
+      min_dt_ratio_(w.at("min_dt_ratio")) {}
+
+std::string Watchdogs::time_step(double dt_stable, double dt_first, const StepSetter& by, int step,
+                                 double t) const {
+  std::string what;
+  if (by.element >= 0)
+    what = fmt::format(
+        "element {} sets it, centred at ({:.4g}, {:.4g}, {:.4g}) m with J = {:.3g} at its centre "
+        "({}): check the loads, the supports and the material",
+        by.element, by.centre[0], by.centre[1], by.centre[2], by.J,
+        by.J < 0.2 ? "crushed" : "distorted");
+  else
+    what = by.other + " set it";
+  return fmt::format(
+      "the stable time step fell to {:.3g} s, {:.2g} of the first step's {:.3g} s "
+      "(scene.watchdog.min_dt_ratio = {:.3g}), at step {}, t = {:.6g} s; {}",
+      dt_stable, dt_stable / dt_first, dt_first, min_dt_ratio_, step, t, what);
+}
 
 std::string Watchdogs::velocity(double abs_sum, int step, double t, double dt) const {
   if (std::isfinite(abs_sum)) return "";

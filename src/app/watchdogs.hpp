@@ -24,11 +24,26 @@ class Watchdogs {
   std::string clamps(double wlf, double table, int step, double t) const;
   /// the hottest surface node, and the count of non-finite temperatures
   std::string temperature(double max_T, double non_finite, int step, double t) const;
+  /// the stable step (before the safety factor) against min_dt_ratio of the first one's;
+  /// true when the run must stop (then time_step() gives the line)
+  bool time_step_collapsed(double dt_stable, double dt_first) const {
+    return min_dt_ratio_ > 0 && dt_stable < min_dt_ratio_ * dt_first;
+  }
+  /// what set the step: the element (global id, its step, centre x, J of its centre) or, with
+  /// element < 0, `other` (the membranes, a contact pair)
+  struct StepSetter {
+    long long element = -1;
+    double element_dt = 0, centre[3] = {0, 0, 0}, J = 0;
+    std::string other;
+  };
+  std::string time_step(double dt_stable, double dt_first, const StepSetter& by, int step,
+                        double t) const;
   /// the energy balance error (counted from step `from` on)
   std::string energy(double error, int step, int from, double t) const;
 
  private:
-  double energy_ = 0, penetration_ = 0, wlf_clamps_ = 0, table_clamps_ = 0, max_temperature_ = 0;
+  double energy_ = 0, penetration_ = 0, wlf_clamps_ = 0, table_clamps_ = 0, max_temperature_ = 0,
+         min_dt_ratio_ = 0;
 };
 
 }  // namespace grip

@@ -655,6 +655,13 @@ SchemaNode build() {
                  "edges); the default only counts them.",
                  1000000000)
             .range(0, 1e15));
+  w.add("min_dt_ratio",
+        real_node("Stop when the stable time step falls below this fraction of the first "
+                  "step (an element crushed or distorted so far that the run would take "
+                  "millions of steps; LS-DYNA's DTMIN). Checked with the stable step "
+                  "(scene.time.dt = 0); 0 = no limit.",
+                  1.0e-3)
+            .range(0.0, 1.0, false, true));
   s.add("watchdog", w);
   SchemaNode o = map_node("Output files.");
   o.add("directory",

@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "app/simulation.hpp"
+#include "common/error.hpp"
 #include "input/json_tree.hpp"
 #include "tests/support/record.hpp"
 #include "tests/support/tube_scene.hpp"
@@ -279,3 +280,39 @@ INSTANTIATE_TEST_SUITE_P(Scenes, RanksMatch,
                                            "mooney_rivlin_tapered"));
 
 }  // namespace
+
+// The time-step watchdog on several ranks: the block of block_compress crushed by a force of
+// 1 MN stops at the same step and time with the same stable step as on 1 rank, on every rank
+// (each throws), and rank 0's summary.json says numerical_failure with the line. The element
+// named may differ: mirror-image elements have the same step to round-off.
+TEST(RanksWatchdog, TimeStepCollapseStopsAtTheSameStep) {
+  grip::Json s =
+      grip::read_scene_file(std::string(GRIP_SOURCE_DIR) + "/inputs/examples/block_compress.yaml");
+  s["constraints"]["top_plate"]["force"] = grip::Json::parse("[0, 0, -1.0e6]");
+  const grip::Json scene = grip::resolve_scene(s);
+  auto stop_line = [&](grip::RunOptions o) {
+    try {
+      grip::run_scene(scene, o);
+    } catch (const grip::NumericalFailure& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  grip::RunOptions serial;
+  serial.write_files = false;
+  serial.serial = true;
+  grip::RunOptions dist;
+  dist.output_dir = std::string(GRIP_BINARY_DIR) + "/test_tmp/mpi_dt_watchdog";
+  const std::string one = stop_line(serial), two = stop_line(dist);
+  ASSERT_NE(one.find("the stable time step fell to"), std::string::npos) << one;
+  ASSERT_NE(two.find("; element "), std::string::npos) << two;
+  EXPECT_EQ(one.substr(0, one.find("; element ")), two.substr(0, two.find("; element ")));
+  if (Tpetra::getDefaultComm()->getRank() == 0) {
+    std::ifstream in(dist.output_dir + "/summary.json");
+    ASSERT_TRUE(in.good());
+    const auto j = grip::Json::parse(in);
+    EXPECT_EQ(j.at("status").get<std::string>(), "numerical_failure");
+    EXPECT_NE(j.at("message").get<std::string>().find("the stable time step fell"),
+              std::string::npos);
+  }
+}

@@ -113,3 +113,36 @@ TEST(Watchdogs, EnergyBalance) {
   std::printf("%s\n", m.c_str());
   EXPECT_NE(m.find("energy balance error"), std::string::npos) << m;
 }
+
+// A force of 1 MN on the 20 x 20 mm top plate of block_compress (2.5 GPa on rubber of
+// K = 50 MPa) drives the plate through the block: the elements under it are crushed and turned
+// inside out, their stable step falls without bound and the run would go on for millions of
+// steps. The watchdog stops it when the stable step is below min_dt_ratio of the first one, and
+// names the element that sets it; min_dt_ratio = 0 turns it off (the run then reaches
+// time.max_steps).
+TEST(Watchdogs, TimeStepCollapse) {
+  grip::Json s =
+      grip::read_scene_file(std::string(GRIP_SOURCE_DIR) + "/inputs/examples/block_compress.yaml");
+  s["constraints"]["top_plate"]["force"] = grip::Json::parse("[0, 0, -1.0e6]");
+  const std::string m = failure(s);
+  std::printf("%s\n", m.c_str());
+  EXPECT_NE(m.find("the stable time step fell to"), std::string::npos) << m;
+  EXPECT_NE(m.find("(scene.watchdog.min_dt_ratio = 0.001)"), std::string::npos) << m;
+  EXPECT_NE(m.find("; element "), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  // the ratio printed is at most the limit (rounded to 2 digits)
+  const size_t at = m.find(" s, ") + 4;
+  EXPECT_LE(std::stod(m.substr(at)), 1.0e-3) << m;
+
+  s["watchdog"]["min_dt_ratio"] = 0.0;
+  s["time"]["max_steps"] = 6000;  // past the step where the watchdog stopped (about 4000)
+  std::string off;
+  try {
+    grip::run_scene(grip::resolve_scene(s), quiet());
+  } catch (const std::exception& e) {
+    off = e.what();
+  }
+  std::printf("%s\n", off.c_str());
+  EXPECT_EQ(off.find("the stable time step fell"), std::string::npos) << off;
+  EXPECT_NE(off.find("max_steps"), std::string::npos) << off;
+}
