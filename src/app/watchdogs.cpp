@@ -22,7 +22,7 @@ std::string Watchdogs::time_step(double dt_stable, double dt_first, const StepSe
         "element {} sets it, centred at ({:.4g}, {:.4g}, {:.4g}) m with J = {:.3g} at its centre "
         "({}): check the loads, the supports and the material",
         by.element, by.centre[0], by.centre[1], by.centre[2], by.J,
-        by.J < 0.2 ? "crushed" : "distorted");
+        by.J < 0.2 ? "crushed" : by.J > 5 ? "stretched" : "distorted");
   else
     what = by.other + " set it";
   return fmt::format(
