@@ -1,18 +1,21 @@
 # Thin wrapper over CMake: the two set-up commands of the README.
-#   make run   installs the dependencies, builds Release and runs the default scene
+#   make run   installs the dependencies, builds grip (Release; the executable only, not the
+#              tests and benchmarks) and runs the default scene
 #   make test  installs the dependencies, builds and runs every test (ctest, MPI included)
 JOBS ?= $(shell nproc)
 SCENE ?= inputs/examples/block_slide.yaml
 export OMPI_ALLOW_RUN_AS_ROOT := 1
 export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM := 1
 
-.PHONY: deps build run test sanitize docs clean
+.PHONY: deps configure build run test sanitize docs clean
 deps:
 	scripts/install-deps
-build: deps
+configure: deps
 	cmake --preset release >/dev/null
+build: configure
 	cmake --build --preset release -j $(JOBS)
-run: build
+run: configure
+	cmake --build --preset release -j $(JOBS) --target grip
 	./build/grip run $(SCENE)
 test: build
 	ctest --preset release -j $(JOBS)
