@@ -432,16 +432,12 @@ double Simulation::stable_step() {
   return dts[0];
 }
 
-Watchdogs::StepSetter Simulation::step_setter(double dt_stable) {
+Watchdogs::StepSetter Simulation::step_setter() {
+  // Only the elements' steps change during a run (the membranes' and the contact springs' are
+  // fixed at set-up), so a collapsing step is an element's.
   Watchdogs::StepSetter by;
   double best = elem_.dt_min;
   ex_->min(&best, 1);
-  if (best > dt_stable * (1 + 1e-12)) {
-    by.other = dt_membrane_ <= dt_stable * (1 + 1e-12)
-                   ? "the cords of scene.membranes"
-                   : "the contact penalty springs (scene.contact penalty_scale)";
-    return by;
-  }
   // the lowest global id among the elements with the smallest step, as for the first step
   double id = elem_.dt_element >= 0 && elem_.dt_min == best
                   ? -double(lm_.elem_gid[elem_.dt_element])
@@ -1086,8 +1082,7 @@ RunResult Simulation::run() {
     // a collapsing stable step (the first step's dt_initial / safety is its stable step)
     if (dt_fixed <= 0 && ls_.step > 0 &&
         watch_.time_step_collapsed(dt_stable, res_.dt_initial / safety))
-      fail(watch_.time_step(dt_stable, res_.dt_initial / safety, step_setter(dt_stable), ls_.step,
-                            ls_.t));
+      fail(watch_.time_step(dt_stable, res_.dt_initial / safety, step_setter(), ls_.step, ls_.t));
     double dt = dt_fixed > 0 ? dt_fixed : safety * dt_stable;
     if (dt_fixed > 0 && dt_fixed > dt_stable && !ls_.warned_dt) {
       warn(fmt::format("scene.time.dt = {:.4g} s is above the stable step {:.4g} s", dt_fixed,

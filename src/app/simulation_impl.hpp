@@ -95,8 +95,8 @@ class Simulation {
   // the step
   void compute_forces(bool energies);
   double stable_step();
-  /// what sets the stable step dt_stable (collective: every rank calls it)
-  Watchdogs::StepSetter step_setter(double dt_stable);
+  /// the element with the smallest stable step (collective: every rank calls it)
+  Watchdogs::StepSetter step_setter();
   void thermal_sync();
   void update_velocities(const StepTimes& st, PowerPair& external, PowerPair& viscous,
                          double& check);

@@ -16,15 +16,13 @@ Watchdogs::Watchdogs(const Json& w)
 
 std::string Watchdogs::time_step(double dt_stable, double dt_first, const StepSetter& by, int step,
                                  double t) const {
-  std::string what;
-  if (by.element >= 0)
-    what = fmt::format(
-        "element {} sets it, centred at ({:.4g}, {:.4g}, {:.4g}) m with J = {:.3g} at its centre "
-        "({}): check the loads, the supports and the material",
-        by.element, by.centre[0], by.centre[1], by.centre[2], by.J,
-        by.J < 0.2 ? "crushed" : by.J > 5 ? "stretched" : "distorted");
-  else
-    what = by.other + " set it";
+  const std::string what = fmt::format(
+      "element {} has the smallest step ({:.3g} s), centred at ({:.4g}, {:.4g}, {:.4g}) m with "
+      "J = {:.3g} at its centre ({}): check the loads, the supports and the material",
+      by.element, by.element_dt, by.centre[0], by.centre[1], by.centre[2], by.J,
+      by.J < 0.2 ? "crushed"
+      : by.J > 5 ? "stretched"
+                 : "distorted");
   return fmt::format(
       "the stable time step fell to {:.3g} s, {:.2g} of the first step's {:.3g} s "
       "(scene.watchdog.min_dt_ratio = {:.3g}), at step {}, t = {:.6g} s; {}",

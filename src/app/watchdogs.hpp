@@ -29,12 +29,10 @@ class Watchdogs {
   bool time_step_collapsed(double dt_stable, double dt_first) const {
     return min_dt_ratio_ > 0 && dt_stable < min_dt_ratio_ * dt_first;
   }
-  /// what set the step: the element (global id, its step, centre x, J of its centre) or, with
-  /// element < 0, `other` (the membranes, a contact pair)
+  /// the element with the smallest step: global id, its step, centre x, J of its centre
   struct StepSetter {
     long long element = -1;
     double element_dt = 0, centre[3] = {0, 0, 0}, J = 0;
-    std::string other;
   };
   std::string time_step(double dt_stable, double dt_first, const StepSetter& by, int step,
                         double t) const;

@@ -134,6 +134,17 @@ TEST(Watchdogs, TimeStepCollapse) {
   const size_t at = m.find(" s, ") + 4;
   EXPECT_LE(std::stod(m.substr(at)), 1.0e-3) << m;
 
+  // with a contact pair (a road far below the sides): its penalty springs lower every step,
+  // but the element is still what collapses, and the line names it
+  grip::Json c = s;
+  c["rigid_surfaces"] =
+      grip::Json::parse(R"({"road": {"type": "plane", "point": [0, 0, -1], "normal": [0, 0, 1]}})");
+  c["contact"] = grip::Json::parse(R"({"slave": ["sides"], "master": "road"})");
+  const std::string mc = failure(c);
+  std::printf("%s\n", mc.c_str());
+  EXPECT_NE(mc.find("; element "), std::string::npos) << mc;
+  EXPECT_NE(mc.find(" has the smallest step ("), std::string::npos) << mc;
+
   s["watchdog"]["min_dt_ratio"] = 0.0;
   s["time"]["max_steps"] = 6000;  // past the step where the watchdog stopped (about 4000)
   std::string off;
