@@ -1269,6 +1269,19 @@ std::vector<double> ElementBlock::reference_stable_steps() const {
   return dt;
 }
 
+void ElementBlock::centre(int e, const double* x0, const double* u, double x[3], double* J) const {
+  double Jx[9] = {}, JX[9] = {};
+  x[0] = x[1] = x[2] = 0;
+  for (int a = 0; a < 8; ++a)
+    for (int i = 0; i < 3; ++i) {
+      const size_t k = 3 * size_t(conn_[e][a]) + i;
+      x[i] += (x0[k] + u[k]) / 8;
+      for (int j = 0; j < 3; ++j)
+        JX[3 * i + j] += x0[k] * kXi[a][j] / 8, Jx[3 * i + j] += (x0[k] + u[k]) * kXi[a][j] / 8;
+    }
+  *J = t3::det(Jx) / t3::det(JX);
+}
+
 double ElementBlock::wave_modulus() const {
   return std::visit(
       [](const auto& mat) {

@@ -93,6 +93,10 @@ class ElementBlock {
   /// Reference volume of every element.
   const std::vector<double>& volumes() const { return V0_; }
 
+  /// Element e's centre x = mean of its nodes' x0 + u, and the volume ratio J of its centre
+  /// Jacobian sum_a x_a xi_a^T / 8 against the reference one (for diagnostics, not the loops).
+  void centre(int e, const double* x0, const double* u, double x[3], double* J) const;
+
   /// The per-element scalar loop of `reduced` and `assumed_strain` instead of the batched one
   /// (default: batched). The same results to round-off; the scalar loop is the reference of the
   /// batched loop's tests and the loop of materials with internal state.

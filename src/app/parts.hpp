@@ -3,7 +3,6 @@
 // formulation, computed by one ElementBlock (scene.materials + scene.parts; the single-part
 // form scene.material + scene.element is one part of all elements). Nodes shared by parts get
 // mass and force from each. Local element ids are those of the rank's LocalMesh.
-#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,9 +62,9 @@ class ElementParts {
   double volume(int element) const {
     return parts_[part_of_[element]].block->volumes()[index_in_part_[element]];
   }
-  /// the local nodes of a local element (hex8 order)
-  const std::array<int, 8>& nodes(int element) const {
-    return parts_[part_of_[element]].block->connectivity()[index_in_part_[element]];
+  /// a local element's centre and centre volume ratio (ElementBlock::centre)
+  void centre(int element, const double* x0, const double* u, double x[3], double* J) const {
+    parts_[part_of_[element]].block->centre(index_in_part_[element], x0, u, x, J);
   }
 
  private:

@@ -432,41 +432,27 @@ double Simulation::stable_step() {
   return dts[0];
 }
 
+long long Simulation::smallest_step_element(double* best) {
+  // the lowest global id among the elements with the smallest step (the same on any number of
+  // ranks)
+  *best = elem_.dt_min;
+  ex_->min(best, 1);
+  double id = elem_.dt_element >= 0 && elem_.dt_min == *best
+                  ? -double(lm_.elem_gid[elem_.dt_element])
+                  : -1e300;
+  ex_->max(&id, 1);
+  return static_cast<long long>(-id);
+}
+
 Watchdogs::StepSetter Simulation::step_setter() {
   // Only the elements' steps change during a run (the membranes' and the contact springs' are
   // fixed at set-up), so a collapsing step is an element's.
   Watchdogs::StepSetter by;
-  double best = elem_.dt_min;
-  ex_->min(&best, 1);
-  // the lowest global id among the elements with the smallest step, as for the first step
-  double id = elem_.dt_element >= 0 && elem_.dt_min == best
-                  ? -double(lm_.elem_gid[elem_.dt_element])
-                  : -1e300;
-  ex_->max(&id, 1);
-  by.element = static_cast<long long>(-id);
-  by.element_dt = best;
-  // its centre and the volume ratio of its centre Jacobian (sum_a x_a xi_a^T / 8), from its rank
+  by.element = smallest_step_element(&by.element_dt);
+  // its centre and J, from the rank that has it
   double data[4] = {-1e300, -1e300, -1e300, -1e300};
-  if (elem_.dt_element >= 0 && lm_.elem_gid[elem_.dt_element] == by.element) {
-    static constexpr double kSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
-                                           {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
-    double Jx[3][3] = {}, JX[3][3] = {}, c[3] = {};
-    const auto& nodes = block_->nodes(elem_.dt_element);
-    for (int a = 0; a < 8; ++a)
-      for (int i = 0; i < 3; ++i) {
-        const double X = lm_.x0[3 * size_t(nodes[a]) + i];
-        const double x = X + nf_.u[3 * size_t(nodes[a]) + i];
-        c[i] += x / 8;
-        for (int k = 0; k < 3; ++k)
-          JX[i][k] += X * kSign[a][k] / 8, Jx[i][k] += x * kSign[a][k] / 8;
-      }
-    auto det = [](const double(&m)[3][3]) {
-      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-             m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    };
-    data[0] = c[0], data[1] = c[1], data[2] = c[2], data[3] = det(Jx) / det(JX);
-  }
+  if (elem_.dt_element >= 0 && lm_.elem_gid[elem_.dt_element] == by.element)
+    block_->centre(elem_.dt_element, lm_.x0.data(), nf_.u.data(), data, &data[3]);
   ex_->max(data, 4);
   for (int i = 0; i < 3; ++i) by.centre[i] = data[i];
   by.J = data[3];
@@ -1095,15 +1081,8 @@ RunResult Simulation::run() {
       ls_.dt_max = std::max(ls_.dt_max, dt);
       if (ls_.step == 0) {
         res_.dt_initial = dt;
-        // the element that sets the first step: the lowest global id among the elements with
-        // the smallest step (the same on any number of ranks)
-        double best = elem_.dt_min;
-        ex_->min(&best, 1);
-        double id = elem_.dt_element >= 0 && elem_.dt_min == best
-                        ? -double(lm_.elem_gid[elem_.dt_element])
-                        : -1e300;
-        ex_->max(&id, 1);
-        res_.dt_element = static_cast<long long>(-id);
+        double best;
+        res_.dt_element = smallest_step_element(&best);  // the element that sets it
       }
     }
     // the last step is a virtual one of the previous size: v(n) and reactions, no update

@@ -95,7 +95,9 @@ class Simulation {
   // the step
   void compute_forces(bool energies);
   double stable_step();
-  /// the element with the smallest stable step (collective: every rank calls it)
+  /// global id of the element with the smallest stable step, and that step (collective)
+  long long smallest_step_element(double* best);
+  /// that element with its centre and J, for the time-step watchdog (collective)
   Watchdogs::StepSetter step_setter();
   void thermal_sync();
   void update_velocities(const StepTimes& st, PowerPair& external, PowerPair& viscous,

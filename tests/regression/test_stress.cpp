@@ -147,12 +147,7 @@ TEST(Watchdogs, TimeStepCollapse) {
 
   s["watchdog"]["min_dt_ratio"] = 0.0;
   s["time"]["max_steps"] = 6000;  // past the step where the watchdog stopped (about 4000)
-  std::string off;
-  try {
-    grip::run_scene(grip::resolve_scene(s), quiet());
-  } catch (const std::exception& e) {
-    off = e.what();
-  }
+  const std::string off = failure(s);  // max_steps stops with a NumericalFailure too
   std::printf("%s\n", off.c_str());
   EXPECT_EQ(off.find("the stable time step fell"), std::string::npos) << off;
   EXPECT_NE(off.find("max_steps"), std::string::npos) << off;
