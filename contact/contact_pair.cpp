@@ -213,14 +213,19 @@ ContactTotals ContactPair::apply(const double* x0, const double* u, const double
     double* se = &se_[3 * size_t(s)];
     if (!owned(s)) continue;
     if (!in_contact_[s]) {
-      // a spring that lets go releases its elastic-stick energy: counted as dissipated
-      if (stick_[s] != 0.0) {
+      // A spring that lets go releases its elastic-stick energy: counted as dissipated at the
+      // node. The account can be negative (the spring stiffened with N while it stuck: work
+      // that no tangential force did); a negative one is not dissipation, so it stays with the
+      // node in the contact energy and is set off against what the node's next release frees:
+      // the node's frictional energy never decreases.
+      if (stick_[s] > 0.0) {
         energy_[s] += stick_[s];
         rf_energy_[s] += stick_[s] * A_rf_[s];
         if (A[s] > 0) energy_per_area_[s] += stick_[s] / A[s];
         if (dt_prev > 0) tot.frictional_power += stick_[s] / dt_prev;
         stick_[s] = 0.0;
       }
+      tot.contact_energy += stick_[s];
       ft_[3 * size_t(s)] = ft_[3 * size_t(s) + 1] = ft_[3 * size_t(s) + 2] = 0.0;
       N_[s] = 0;
       mu_[s] = 0;

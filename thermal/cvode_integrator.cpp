@@ -18,6 +18,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "fmt/format.h"
 
 namespace grip::thermal {
 
@@ -83,6 +84,7 @@ CvodeIntegrator::CvodeIntegrator(MPI_Comm comm, int64_t n_local, const CvodeOpti
 
   cvode_ = CVodeCreate(CV_BDF, ctx_);
   if (cvode_ == nullptr) throw NumericalFailure("CvodeIntegrator: CVodeCreate failed");
+  check(CVodeSetErrHandlerFn(cvode_, &CvodeIntegrator::error_cb, this), "CVodeSetErrHandlerFn");
   check(CVodeInit(cvode_, &CvodeIntegrator::rhs_cb, t0, y_), "CVodeInit");
   check(CVodeSetUserData(cvode_, this), "CVodeSetUserData");
   if (static_cast<int64_t>(options_.atol.size()) != n_)
@@ -163,10 +165,16 @@ CvodeIntegrator::~CvodeIntegrator() {
   if (ctx_ != nullptr) SUNContext_Free(&ctx_);
 }
 
+void CvodeIntegrator::error_cb(int code, const char*, const char* function, char* msg, void* user) {
+  if (code < 0)
+    static_cast<CvodeIntegrator*>(user)->last_error_ = std::string(function) + ": " + msg;
+}
+
 void CvodeIntegrator::check(int flag, const char* what) const {
   if (flag < 0)
-    throw NumericalFailure(std::string("thermal: ") + what + " failed (CVODE flag " +
-                           std::to_string(flag) + ") at t = " + std::to_string(t_));
+    throw NumericalFailure(fmt::format(
+        "thermal: {} failed (CVODE flag {}{}{}) at t = {:.6e} s of the thermal integration", what,
+        flag, last_error_.empty() ? "" : ", ", last_error_, t_));
 }
 
 const double* CvodeIntegrator::state() const {

@@ -114,6 +114,9 @@ class CvodeIntegrator {
                        _generic_N_Vector* z, double gamma, double delta, int lr, void* user);
   static int columns_solve_cb(_generic_SUNLinearSolver* S, _generic_SUNMatrix* A,
                               _generic_N_Vector* x, _generic_N_Vector* b, double tol);
+  /// CVODE's error handler: keeps the message for grip's own one-line error (CVODE would
+  /// print it to stderr, on every rank)
+  static void error_cb(int code, const char* module, const char* function, char* msg, void* user);
   void check(int flag, const char* what) const;
   CvodeStats current_stats() const;
 
@@ -129,6 +132,7 @@ class CvodeIntegrator {
   long factorizations_ = 0;      ///< columns: factorizations of P (counted as lin_setups)
   long block_solves_ = 0;        ///< columns: solves with P (counted as prec_solves)
   double t_ = 0;
+  std::string last_error_;  ///< CVODE's message of its last error (error_cb)
   bool parallel_ = false;
   _SUNContext* ctx_ = nullptr;
   _generic_N_Vector* y_ = nullptr;

@@ -8,6 +8,7 @@
 #include "app/constraints.hpp"
 #include "common/error.hpp"
 #include "fmt/format.h"
+#include "input/json_tree.hpp"
 
 namespace grip {
 
@@ -158,12 +159,11 @@ ContactSetup build_contact(const Json& scene, const Json& c, const std::string& 
 
 namespace {
 
-// the named form: an object without the pair's own keys whose entries are all objects
+// the named form: a non-empty map without the single pair's slave and master (its entries are
+// the pairs, checked by resolve_contact)
 bool named_pairs(const Json& contact) {
-  if (!contact.is_object() || contact.empty()) return false;
-  for (const auto& [k, v] : contact.items())
-    if (!v.is_object() || k == "slave" || k == "master" || k == "friction") return false;
-  return true;
+  return contact.is_object() && !contact.empty() && !contact.contains("slave") &&
+         !contact.contains("master");
 }
 
 }  // namespace
@@ -182,6 +182,22 @@ std::vector<std::pair<std::string, Json>> contact_pairs(const Json& scene) {
 
 Json resolve_contact(const Json& contact, const SchemaNode& pair_schema) {
   if (!named_pairs(contact)) return validate(contact, pair_schema, "scene.contact");
+  std::string names;
+  for (const auto& [name, pair] : contact.items())
+    if (pair.is_object()) names += (names.empty() ? "" : ", ") + name;
+  for (const auto& [name, pair] : contact.items()) {
+    const bool pair_key = std::any_of(pair_schema.children.begin(), pair_schema.children.end(),
+                                      [&name = name](const auto& c) { return c.first == name; });
+    if (pair_key)
+      throw InputError(fmt::format(
+          "scene.contact.{}: a key of one contact pair, beside named pairs ({}): set it in each "
+          "pair (scene.contact.<pair>.{}), or give scene.contact.slave and master for one pair",
+          name, names.empty() ? "none" : names, name));
+    if (!pair.is_object())
+      throw InputError(fmt::format(
+          "scene.contact.{}: must be a contact pair, a map with slave, master, ... (got {})", name,
+          describe(pair)));
+  }
   Json out = Json::object();
   for (const auto& [name, pair] : contact.items())
     out[name] = validate(pair, pair_schema, "scene.contact." + name);

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <Tpetra_Core.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -38,7 +39,8 @@ grip::Json load_scene(const std::string& file, const std::vector<std::string>& s
 }
 
 // summary.json for a run that stopped before its loop could write one
-void early_summary(const std::string& dir, const std::string& status, const std::string& msg) {
+void early_summary(const std::string& dir, const std::string& status, const std::string& msg,
+                   int ranks) {
   try {
     // the keys of a full summary, empty: the run never started
     grip::Json s = {{"status", status},
@@ -46,7 +48,7 @@ void early_summary(const std::string& dir, const std::string& status, const std:
                     {"steps", 0},
                     {"wall_time_s", 0.0},
                     {"dt", 0.0},
-                    {"ranks", 1},
+                    {"ranks", ranks},
                     {"max_energy_error", 0.0},
                     {"final", grip::Json::object()},
                     {"scene", nullptr}};
@@ -83,14 +85,34 @@ int main(int argc, char** argv) {
   study->add_option("-o,--output", output, "Output directory (overrides study.output)");
 
   // The command line is parsed before MPI and Kokkos start, so that --help and usage errors
-  // are grip's alone.
+  // are grip's alone; under mpiexec only the first process speaks (its rank from the launcher's
+  // environment: Open MPI, MPICH/PMI).
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    const char* launcher_rank = std::getenv("OMPI_COMM_WORLD_RANK");
+    if (!launcher_rank) launcher_rank = std::getenv("PMI_RANK");
+    const bool first = !launcher_rank || std::string(launcher_rank) == "0";
+    if (e.get_exit_code() == 0) {  // --help, --version
+      if (first) app.exit(e);
+      return 0;
+    }
+    if (first) {
+      const std::string command = argc > 1 ? argv[1] : "";
+      const bool known = command == "run" || command == "check" || command == "schema" ||
+                         command == "outputs" || command == "study";
+      if (!command.empty() && command[0] != '-' && !known)
+        std::cerr << "input error: unknown command '" << command
+                  << "' (expected run, check, schema, outputs or study; grip --help)\n";
+      else
+        std::cerr << "input error: " << e.what() << " (grip " << (known ? command + " " : "")
+                  << "--help)\n";
+    }
+    return 2;
   }
   Tpetra::ScopeGuard tpetra(&argc, &argv);
   const bool root = Tpetra::getDefaultComm()->getRank() == 0;
+  const int ranks = Tpetra::getDefaultComm()->getSize();
 
   if (app.got_subcommand("outputs")) {
     if (root) std::cout << grip::output_markdown();
@@ -142,6 +164,19 @@ int main(int argc, char** argv) {
       dir_ok = false;
       throw grip::InputError("--output: must be a directory path (got '')");
     }
+    if (!given) {
+      // the directory this scene's run would write to, known as soon as the file parses: an
+      // error of the schema's checks leaves its summary there, not in the default directory
+      grip::Json raw = grip::read_scene_file(file);
+      for (const auto& s : sets) try {
+          grip::apply_override(raw, s);
+        } catch (const grip::InputError&) {
+        }
+      if (raw.is_object() && raw.contains("output") && raw["output"].is_object() &&
+          raw["output"].contains("directory") && raw["output"]["directory"].is_string() &&
+          !raw["output"]["directory"].get<std::string>().empty())
+        dir = raw["output"]["directory"].get<std::string>();
+    }
     scene = load_scene(file, sets, warnings);
     if (!given) dir = scene.at("output").at("directory").get<std::string>();
     scene["output"]["directory"] = dir;
@@ -157,7 +192,7 @@ int main(int argc, char** argv) {
   } catch (const grip::InputError& e) {
     if (root) {
       std::cerr << "input error: " << e.what() << "\n";
-      if (dir_ok) early_summary(dir, "input_error", e.what());
+      if (dir_ok) early_summary(dir, "input_error", e.what(), ranks);
     }
     return 2;
   }
@@ -207,7 +242,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     if (root) {
       std::cerr << "error: " << e.what() << "\n";
-      early_summary(dir, "error", e.what());
+      early_summary(dir, "error", e.what(), ranks);
     }
     return 1;
   }

@@ -293,12 +293,13 @@ std::vector<std::string> spin_start_warnings(const Json& bodies, const Json& iv)
   return out;
 }
 
-void apply_initial_velocity(const Json& iv, const LocalMesh& lm, double* v) {
+void apply_initial_velocity(const Json& iv, const LocalMesh& lm, double* v,
+                            const std::array<double, 3>& default_point) {
   if (iv.at("type") == "none") return;
   double a[3], p[3], V[3];
   unit_vector(iv.at("axis"), "scene.initial_velocity.axis", a);
   for (int d = 0; d < 3; ++d) {
-    p[d] = iv.at("point").at(d).get<double>();
+    p[d] = iv.contains("point") ? iv.at("point").at(d).get<double>() : default_point[d];
     V[d] = iv.at("velocity").at(d).get<double>();
   }
   const double w = iv.at("angular_velocity");

@@ -3,6 +3,7 @@
 // one body that translates and turns about one axis of fixed direction through its centre;
 // and the initial velocity of a rigid motion of every node (scene.initial_velocity), so that a
 // rolling run needs no spin-up. Theory: docs/theory.md, "Rigid bodies with a spin".
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -94,6 +95,9 @@ std::vector<std::string> spin_start_warnings(const Json& bodies, const Json& iv)
 
 /// scene.initial_velocity: v = velocity + angular_velocity axis x (x0 - point) on every local
 /// node (type rotation); nothing for type none.
-void apply_initial_velocity(const Json& iv, const LocalMesh& lm, double* v);
+/// `default_point`: the axis point where scene.initial_velocity.point is not given (the
+/// tire's centre with generator tire, else the origin).
+void apply_initial_velocity(const Json& iv, const LocalMesh& lm, double* v,
+                            const std::array<double, 3>& default_point);
 
 }  // namespace grip

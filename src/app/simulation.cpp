@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -193,6 +194,31 @@ TireParams tire_params(const Json& m) {
   return p;
 }
 
+// A block mesh that this machine can hold, checked before it is built: 3 values per node
+// indexed by int in the flat arrays, and about 1 kB per element over the ranks (the measured
+// 620-960 B of the element, nodal and exchange data) plus 100 B per element on every rank (the
+// whole mesh before it is partitioned) within the physical memory
+void check_block_mesh_size(const std::array<int, 3>& c) {
+  const double ne = double(c[0]) * c[1] * c[2];
+  const double nn = double(c[0] + 1) * (c[1] + 1) * (c[2] + 1);
+  const std::string cells = fmt::format("[{}, {}, {}]", c[0], c[1], c[2]);
+  if (3 * nn > double(std::numeric_limits<int>::max()))
+    throw InputError(
+        fmt::format("scene.mesh.cells: {} gives {:.3g} nodes, more than the {:.3g} "
+                    "that grip's int indices allow",
+                    cells, nn, std::numeric_limits<int>::max() / 3.0));
+  int ranks = 1, mpi_on = 0;
+  MPI_Initialized(&mpi_on);
+  if (mpi_on) MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const double need = ne * (1000.0 / ranks + 100.0);
+  const double pages = double(sysconf(_SC_PHYS_PAGES)), page = double(sysconf(_SC_PAGE_SIZE));
+  if (pages > 0 && page > 0 && need > pages * page)
+    throw InputError(fmt::format(
+        "scene.mesh.cells: {} is {:.3g} elements, about {:.3g} GB per process on {} rank(s) (1 kB "
+        "per element over the ranks, 100 B on each); this machine has {:.3g} GB",
+        cells, ne, need / 1e9, ranks, pages * page / 1e9));
+}
+
 Mesh build_mesh(const Json& m, const std::string& scene_dir) {
   const std::string gen = m.at("generator");
   const auto size = vec3(m.at("size"));
@@ -201,6 +227,7 @@ Mesh build_mesh(const Json& m, const std::string& scene_dir) {
   const std::array<double, 3> grading = {m.at("x_grading").get<double>(),
                                          m.at("y_grading").get<double>(),
                                          m.at("z_grading").get<double>()};
+  if (gen == "box" || gen == "tapered_block") check_block_mesh_size(cells);
   if (gen == "box") return make_box(size, cells, grading);
   if (gen == "tire") return make_tire(tire_params(m));
   if (gen == "tapered_block") {
@@ -245,7 +272,11 @@ void Simulation::assemble() {
   nf_.f = nf_.u;
   nf_.mass.assign(n, 0.0);
 
-  apply_initial_velocity(scene_.at("initial_velocity"), lm_, nf_.v.data());
+  // the initial rotation's axis point: given, or the tire's centre, or the origin
+  const std::array<double, 3> axis_point = scene_.at("mesh").at("generator") == "tire"
+                                               ? tire_params(scene_.at("mesh")).center
+                                               : std::array<double, 3>{0.0, 0.0, 0.0};
+  apply_initial_velocity(scene_.at("initial_velocity"), lm_, nf_.v.data(), axis_point);
   T0_ = scene_.at("thermal").at("initial_temperature");
   constraints_ = build_constraints(scene_.at("constraints"), mesh_, lm_);
   for (auto& b :
@@ -463,7 +494,12 @@ Watchdogs::StepSetter Simulation::step_setter() {
 // temperatures enter mu from the next step on. Then the temperature watchdog.
 void Simulation::thermal_sync() {
   t_thermal_.start();
-  thermal_->sync(ls_.t, *contact_, T_node_.data());
+  try {
+    thermal_->sync(ls_.t, *contact_, T_node_.data());
+  } catch (const NumericalFailure& e) {
+    t_thermal_.stop();
+    fail(fmt::format("{} (the sync at step {}, t = {:.6e} s)", e.what(), ls_.step, ls_.t));
+  }
   t_thermal_.stop();
   while (ls_.next_sync <= ls_.t + 1e-9 * thermal_->interval())
     ls_.next_sync += thermal_->interval();
@@ -790,7 +826,7 @@ void Simulation::progress(bool last, double t_end, double dt_next) {
 // A warning: on stderr (rank 0) and in grip.log.
 void Simulation::warn(const std::string& text) {
   res_.warnings.push_back(text);
-  if (ex_ && ex_->rank() != 0) return;
+  if ((ex_ && ex_->rank() != 0) || opt_.quiet) return;
   fmt::print(stderr, "warning: {}\n", text);
   log_.line("warning: " + text);
 }
@@ -1010,6 +1046,12 @@ double Simulation::start_run(bool restart) {
   scene_warnings();
   const double t_ckpt = restart ? read_checkpoint() : 0.0;
   if (restart) {
+    const double t_end = scene_.at("time").at("end").get<double>();
+    if (t_end < t_ckpt * (1 - 1e-12))
+      throw InputError(fmt::format(
+          "scene.time.end: {:.6g} s is before the time of the checkpoint in {} ({:.6g} s): a "
+          "restart continues to a later time.end",
+          t_end, opt_.restart_dir, t_ckpt));
     res_.restarted_from = {{"time", t_ckpt}, {"step", ls_.step}, {"directory", opt_.restart_dir}};
     const std::string line = fmt::format("restarted from {} at t = {:.6g} s, step {}",
                                          checkpoint_path(opt_.restart_dir), t_ckpt, ls_.step);
@@ -1157,7 +1199,7 @@ RunResult Simulation::run() {
       break;
     }
     if (cmax[2] > 0) stopping = static_cast<int>(cmax[2]);
-    if (max_steps > 0 && ls_.step + 1 >= max_steps)
+    if (max_steps > 0 && ls_.step >= max_steps)  // max_steps steps done, the next not begun
       fail(fmt::format("scene.time.max_steps = {} reached at t = {:.6g} s of {:.6g} s", max_steps,
                        ls_.t, t_end));
     // positions u(n+1)

@@ -18,6 +18,7 @@ struct RunOptions {
   double progress_seconds = 30;  ///< a progress line at the latest this long after the last one
   bool write_files = true;       ///< false: keep the history in memory only (tests)
   bool serial = false;           ///< run on this process alone, even inside an MPI job (tests)
+  bool quiet = false;            ///< warnings only in the result, not on stderr (a study's check)
   std::string restart_dir;       ///< continue from the last checkpoint in this directory
   /// warnings found before the run (ignored_keys of the scene as written); the run adds its own
   std::vector<std::string> warnings;

@@ -255,8 +255,41 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
     try {
       scenes.push_back(resolve_scene(sweep_variant(base, sweep, i)));
     } catch (const InputError& e) {
-      throw InputError(fmt::format("study run {} ({}): {}", i, sweep.begin().key(), e.what()));
+      // an error at a swept key is the run's; any other is the scene file's own
+      const std::string what = e.what();
+      std::string swept;
+      for (const auto& [k, v] : sweep.items())
+        if (what.rfind(k, 0) == 0 || k.rfind(what.substr(0, what.find(':')), 0) == 0)
+          swept = fmt::format("{} = {}", k, as_text(v.at(i)));
+      if (swept.empty())
+        throw InputError(fmt::format("{} (study.scene): {}", scene_file.string(), what));
+      throw InputError(fmt::format("study run {} ({}): {}", i, swept, what));
     }
+  }
+  // the quantity exists in the scene's outputs, checked on the first run's scene before any
+  // run: a history column, or a probe of scene.output.probes
+  {
+    RunOptions o;
+    o.scene_dir = scene_file.parent_path().string();
+    if (o.scene_dir.empty()) o.scene_dir = ".";
+    o.quiet = true;  // its runs give the warnings
+    const RunResult c = check_scene(scenes[0], o);
+    if (probe.empty() && std::find(c.columns.begin(), c.columns.end(), column) == c.columns.end())
+      throw InputError(
+          fmt::format("study.quantity.column: '{}' is not a history column of the scene", column));
+    if (!probe.empty() &&
+        std::find(c.probe_names.begin(), c.probe_names.end(), probe) == c.probe_names.end())
+      throw InputError(fmt::format(
+          "study.quantity.probe: '{}' is not a probe of the scene (scene.output.probes)", probe));
+  }
+  // the output directory, made before anything runs: a path that cannot be one is bad input
+  {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec || !std::filesystem::is_directory(out))
+      throw InputError(fmt::format("{}: cannot create the output directory '{}' ({})",
+                                   output_override.empty() ? "study.output" : "--output", out,
+                                   ec ? ec.message() : "not a directory"));
   }
   struct Row {
     double wall = 0, value = NAN, error = NAN, order = NAN;

@@ -17,51 +17,42 @@ std::string trim(const std::string& s) {
   return s.substr(a, b - a);
 }
 
-Json parse_scalar(const std::string& raw) {
-  const std::string t = trim(raw);
+}  // namespace
+
+Json parse_value(const std::string& text, const std::string& key) {
+  const std::string t = trim(text);
   if (t.size() >= 2 &&
       ((t.front() == '"' && t.back() == '"') || (t.front() == '\'' && t.back() == '\'')))
-    return t.substr(1, t.size() - 2);
-  if (t == "true" || t == "True") return true;
-  if (t == "false" || t == "False") return false;
+    return parse_yaml_value(t, key);  // a quoted scalar: a string (YAML's escapes)
+  if (!t.empty() && t.front() == '[' && t.back() != ']')
+    throw InputError(fmt::format("malformed list '{}': missing ']'", t));
+  if (!t.empty() && (t.front() == '{' || t.front() == '[')) {
+    Json v = parse_yaml_value(t, key);
+    if (v.is_array()) {
+      // A list of integers and reals is a list of reals.
+      bool any_real = false, all_number = true;
+      for (const auto& x : v) {
+        any_real |= x.is_number_float();
+        all_number &= x.is_number();
+      }
+      if (any_real && all_number)
+        for (auto& x : v) x = x.get<double>();
+    }
+    return v;
+  }
+  // a plain scalar, typed by the core schema; a text YAML reads as something else stays text
+  try {
+    const Json v = parse_yaml_value(t, key);
+    if (!v.is_object() && !v.is_array() && !v.is_string()) return v;  // a string: as written
+  } catch (const InputError&) {
+  }
+  // inf, nan and the like: numbers (the schema then says they are not finite)
   if (!t.empty()) {
     char* end = nullptr;
-    const long long i = std::strtoll(t.c_str(), &end, 10);
-    if (*end == '\0') return i;
     const double d = std::strtod(t.c_str(), &end);
     if (*end == '\0') return d;
   }
   return t;
-}
-
-}  // namespace
-
-Json parse_value(const std::string& text) {
-  const std::string t = trim(text);
-  if (!t.empty() && t.front() == '{') return parse_yaml_map(t, "the map");
-  if (!t.empty() && t.front() == '[') {
-    if (t.back() != ']') throw InputError(fmt::format("malformed list '{}': missing ']'", t));
-    Json list = Json::array();
-    const std::string inner = trim(t.substr(1, t.size() - 2));
-    if (inner.empty()) return list;
-    size_t start = 0;
-    while (true) {
-      const size_t comma = inner.find(',', start);
-      list.push_back(parse_scalar(inner.substr(start, comma - start)));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    // A list of integers and reals is a list of reals.
-    bool any_real = false, all_number = true;
-    for (const auto& v : list) {
-      any_real |= v.is_number_float();
-      all_number &= v.is_number();
-    }
-    if (any_real && all_number)
-      for (auto& v : list) v = v.get<double>();
-    return list;
-  }
-  return parse_scalar(t);
 }
 
 void apply_override(Json& scene, const std::string& assignment) {
@@ -72,9 +63,11 @@ void apply_override(Json& scene, const std::string& assignment) {
   const std::string key = trim(assignment.substr(0, eq));
   Json value;
   try {
-    value = parse_value(assignment.substr(eq + 1));
+    value = parse_value(assignment.substr(eq + 1), key);
   } catch (const InputError& e) {
-    throw InputError(fmt::format("--set {}: {}", key, e.what()));
+    const std::string what = e.what();
+    if (what.rfind("--set ", 0) == 0) throw;  // it names the key already
+    throw InputError(fmt::format("--set {}: {}", key, what));
   }
   if (key.rfind("scene.", 0) != 0)
     throw InputError(fmt::format("--set {}: keys start with 'scene.' (e.g. scene.time.end)", key));

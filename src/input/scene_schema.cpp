@@ -362,10 +362,10 @@ SchemaNode initial_velocity_schema() {
   v.add("axis", real_list_node("rotation: axis direction (normalised on input).",
                                std::vector<double>{0.0, 1.0, 0.0})
                     .size(3));
-  v.add("point",
-        real_list_node("rotation: a point of the axis.", std::vector<double>{0.0, 0.0, 0.0})
-            .size(3)
-            .units("m"));
+  v.add("point", real_list_node("rotation: a point of the axis; default the tire's centre "
+                                "(scene.mesh.tire.center) with generator tire, else the origin.")
+                     .size(3)
+                     .units("m"));
   v.add("angular_velocity", real_node("rotation: spin rate about the axis.", 0.0).units("rad/s"));
   v.add("velocity", real_list_node("Translational velocity added to the rotation.",
                                    std::vector<double>{0.0, 0.0, 0.0})

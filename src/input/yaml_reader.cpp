@@ -6,6 +6,7 @@
 // ordinary keys): the map's own keys win over the merged ones, earlier merged maps over later.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -295,6 +296,43 @@ std::string tab_hint(const std::string& text, int line) {
 
 }  // namespace
 
+namespace {
+
+// Offset of the first byte that does not belong to a well-formed UTF-8 sequence (npos: none):
+// the scene's strings go into JSON (summary.json, messages), which is UTF-8 only.
+size_t first_invalid_utf8(const std::string& text) {
+  const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned c = b[i];
+    size_t len = 0;
+    unsigned min = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      len = 2, min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      len = 3, min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      len = 4, min = 0x10000;
+    } else {
+      return i;
+    }
+    if (i + len > n) return i;
+    unsigned cp = c & (0xFF >> (len + 1));
+    for (size_t k = 1; k < len; ++k) {
+      if ((b[i + k] & 0xC0) != 0x80) return i;
+      cp = (cp << 6) | (b[i + k] & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+}  // namespace
+
 Json read_yaml_tree(const std::string& path, const std::string& top) {
   if (std::filesystem::is_directory(path))
     throw InputError(fmt::format("{}: is a directory, not a {} file", path, top));
@@ -303,6 +341,16 @@ Json read_yaml_tree(const std::string& path, const std::string& top) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
+  const size_t bad = first_invalid_utf8(text);
+  if (bad != std::string::npos) {
+    const size_t line_start = text.rfind('\n', bad == 0 ? 0 : bad - 1);
+    const size_t col = line_start == std::string::npos ? bad + 1 : bad - line_start;
+    throw InputError(
+        fmt::format("{}:{}:{}: not UTF-8 text (byte 0x{:02X}); save the file as "
+                    "UTF-8",
+                    path, 1 + std::count(text.begin(), text.begin() + bad, '\n'), col,
+                    static_cast<unsigned char>(text[bad])));
+  }
   const std::string empty =
       fmt::format("{}: the file is empty (expected a top-level key '{}')", path, top);
   std::vector<YAML::Node> docs;
@@ -341,16 +389,24 @@ Json read_yaml_tree(const std::string& path, const std::string& top) {
 }
 
 Json parse_yaml_map(const std::string& text, const std::string& where) {
+  const Json v = parse_yaml_value(text, where);
+  if (!v.is_object())
+    throw InputError(fmt::format("malformed map '{}': expected {{key: value, ...}}", text));
+  return v;
+}
+
+Json parse_yaml_value(const std::string& text, const std::string& key) {
   YAML::Node n;
   try {
     n = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("malformed map '{}': {}", text, e.msg));
+    const char* kind = !text.empty() && text.front() == '{'   ? "map"
+                       : !text.empty() && text.front() == '[' ? "list"
+                                                              : "value";
+    throw InputError(fmt::format("malformed {} '{}': {}", kind, text, e.msg));
   }
-  if (!n.IsMap())
-    throw InputError(fmt::format("malformed map '{}': expected {{key: value, ...}}", text));
-  Converter c(where, text);
-  return c.node(n, where, 1);
+  Converter c("--set " + key, text);
+  return c.node(n, key, 1);
 }
 
 Json read_scene_file(const std::string& path) {

@@ -190,7 +190,10 @@ std::vector<OutputEntry> build() {
   add(kS, "dt_max", "s", "Largest step of the run.");
   add(kS, "dt_element", "1", "Global id of the element whose stable step set the first step.");
   add(kS, "ranks", "1", "MPI ranks.");
-  add(kS, "max_energy_error", "1", "Largest energy_error over the history rows.");
+  add(kS, "max_energy_error", "1",
+      "Largest energy_error over the history rows from step 100 on, where the energies are "
+      "above the run's floor (the ratio starts at 0/0: a run of under 100 steps reports 0; "
+      "history.csv has every row's).");
   add(kS, "added_mass_kg", "kg", "Mass added by time.mass_scaling_dt.");
   add(kS, "restarted_from.time", "s", "Time of the checkpoint a --restart continued from.");
   add(kS, "restarted_from.step", "1", "Step of that checkpoint.");

@@ -432,7 +432,7 @@ TEST(Cli, MaxStepsExits3) {
       << r.err;
   const auto s = read_json(dir / "out" / "summary.json");
   EXPECT_EQ(s.at("status"), "numerical_failure");
-  EXPECT_EQ(s.at("steps"), 9);
+  EXPECT_EQ(s.at("steps"), 10);
 }
 
 }  // namespace
@@ -666,6 +666,121 @@ TEST(Cli, BadOutputDirectoryExits2) {
   EXPECT_EQ(c.err,
             "input error: scene.output.directory: cannot create the output directory 'afile' "
             "(Not a directory)\n");
+}
+
+// Requirement: an input error found by the schema's checks leaves its summary.json in the
+// directory the scene names (scene.output.directory, or --set of it), as a run of it would,
+// and not in the default directory, whose summary may be another run's.
+TEST(Cli, EarlyInputErrorWritesItsSummaryWhereTheSceneWrites) {
+  const auto dir = test_dir("early_error_directory");
+  std::ofstream(dir / "s.yaml") << "scene:\n  mesh: {cells: [2, 2, 2]}\n"
+                                   "  time: {end: 1.0e-4, foo: 1}\n  output: {directory: mine}\n";
+  GripRun r = grip(dir, "run s.yaml");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "mine" / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_EQ(read_json(dir / "mine" / "summary.json").at("status"), "input_error");
+  EXPECT_EQ(read_json(dir / "mine" / "summary.json").at("ranks"), 1);
+  r = grip(dir, "run s.yaml --set scene.output.directory=other");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_TRUE(fs::exists(dir / "other" / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// Requirement: a scene file that is not UTF-8 is an input error naming the file, line and
+// column of the first bad byte (exit 2, one line, a summary.json), not an internal error.
+TEST(Cli, SceneThatIsNotUtf8Exits2) {
+  const auto dir = test_dir("not_utf8");
+  std::ofstream(dir / "s.yaml", std::ios::binary) << "scene:\n  title: Reifengr\xf6"
+                                                     "\xdf"
+                                                     "e\n  time: {end: 1.0e-4}\n";
+  const GripRun r = grip(dir, "run s.yaml --output o");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err,
+            "input error: s.yaml:2:18: not UTF-8 text (byte 0xF6); save the file as UTF-8\n");
+  EXPECT_EQ(read_json(dir / "o" / "summary.json").at("status"), "input_error");
+}
+
+// Requirement: commands and meshes that cannot be are input errors with one line: an unknown
+// command names itself; a box whose node count passes the int indices, or whose elements
+// would not fit the machine's memory, names scene.mesh.cells; named contact pairs beside a
+// pair's own key name that key; a restart to a time.end before its checkpoint names time.end.
+TEST(Cli, ImpossibleRequestsExit2WithOneLine) {
+  const auto dir = test_dir("impossible");
+  GripRun r = grip(dir, "frobnicate");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err,
+            "input error: unknown command 'frobnicate' (expected run, check, schema, outputs or "
+            "study; grip --help)\n");
+  r = grip(dir, "check '" + kExample + "' --set scene.mesh.cells=[1000,1000,1000]");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
+  EXPECT_EQ(r.err.rfind("input error: scene.mesh.cells: [1000, 1000, 1000] gives 1e+09 nodes", 0),
+            0u)
+      << r.err;
+  r = grip(dir, "check '" + kExample + "' --set scene.mesh.cells=[800,800,800]");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("elements, about"), std::string::npos) << r.err;
+  std::ofstream(dir / "pairs.yaml")
+      << "scene:\n  mesh: {cells: [2, 2, 2]}\n  rigid_surfaces: {road: {type: plane}}\n"
+         "  contact:\n    area: nodal\n    p1: {slave: [bottom], master: road}\n"
+         "  time: {end: 1.0e-4}\n";
+  r = grip(dir, "check pairs.yaml");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err.rfind("input error: scene.contact.area: a key of one contact pair, beside "
+                        "named pairs (p1)",
+                        0),
+            0u)
+      << r.err;
+  r = grip(dir, "run '" + kExample +
+                    "' --output ck --set scene.time.end=2e-4 --set "
+                    "scene.output.checkpoint_interval=1e-4");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  r = grip(dir, "run '" + kExample + "' --output ck2 --restart ck --set scene.time.end=1e-4");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("input error: scene.time.end: 0.0001 s is before the time of the "
+                       "checkpoint in ck (0.0002 s)"),
+            std::string::npos)
+      << r.err;
+}
+
+// Requirement: a study checks its quantity against the scene's outputs and makes its output
+// directory before the first run: a column the scene does not have, or an output path that
+// cannot be a directory, is exit 2 with nothing run; an error of the scene file itself names
+// the file, not a run of the sweep.
+TEST(Cli, StudyRefusesBeforeItRuns) {
+  const auto dir = test_dir("study_refuses");
+  std::ofstream(dir / "scene.yaml")
+      << "scene:\n  mesh: {cells: [2, 2, 2]}\n  time: {end: 1.0e-4}\n";
+  std::ofstream(dir / "bad_scene.yaml")
+      << "scene:\n  mesh: {cells: [2, 2, 2]}\n  time: {end: 1.0e-4, foo: 1}\n";
+  auto study = [&](const std::string& name, const std::string& scene, const std::string& col) {
+    std::ofstream(dir / name) << "study:\n  scene: " << scene
+                              << "\n  sweep: {scene.mesh.cells: [[2, 2, 2], [4, 4, 4]]}\n"
+                                 "  quantity: {column: "
+                              << col << "}\n  output: st\n";
+  };
+  study("nocol.yaml", "scene.yaml", "nope");
+  GripRun r = grip(dir, "study nocol.yaml");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err,
+            "input error: study.quantity.column: 'nope' is not a history column of the scene\n");
+  EXPECT_FALSE(fs::exists(dir / "st" / "run_0"));
+  study("badscene.yaml", "bad_scene.yaml", "internal_energy");
+  r = grip(dir, "study badscene.yaml");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(
+      r.err.rfind("input error: bad_scene.yaml (study.scene): scene.time.foo: unknown key", 0), 0u)
+      << r.err;
+  study("ok.yaml", "scene.yaml", "internal_energy");
+  std::ofstream(dir / "afile") << "x";
+  r = grip(dir, "study ok.yaml --output afile/sub");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("input error: --output: cannot create the output directory 'afile/sub'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
 }
 
 }  // namespace

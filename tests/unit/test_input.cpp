@@ -6,6 +6,7 @@
 // naming every key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -438,6 +439,46 @@ TEST(Override, ParsesNumbersStringsBooleansAndLists) {
   EXPECT_EQ(grip::parse_value("\"x y\""), "x y");
 }
 
+// Requirement: a --set value is typed as the same text in a scene file (the YAML 1.2 core
+// schema): TRUE/FALSE, .nan and ~ as in a file, nested lists as lists; a text that YAML would
+// read as a map or a comment stays the text as written; a duplicate key in a --set map names
+// its full key path.
+TEST(Override, TypesValuesAsTheSceneFileDoes) {
+  Json s = Json::object();
+  grip::apply_override(s, "scene.output.exact_times=TRUE");
+  EXPECT_EQ(s.at("output").at("exact_times"), true);
+  grip::apply_override(s, "scene.output.exact_times=FALSE");
+  EXPECT_EQ(s.at("output").at("exact_times"), false);
+  grip::apply_override(s, "scene.time.end=.nan");
+  ASSERT_TRUE(s.at("time").at("end").is_number_float());
+  EXPECT_TRUE(std::isnan(s.at("time").at("end").get<double>()));
+  grip::apply_override(s, "scene.time.end=~");
+  EXPECT_TRUE(s.at("time").at("end").is_null());
+  grip::apply_override(s, "scene.mesh.cells=[[3,3,2]]");
+  EXPECT_EQ(s.at("mesh").at("cells"), Json::parse("[[3,3,2]]"));
+  grip::apply_override(s, "scene.title=Block: sliding");
+  EXPECT_EQ(s.at("title"), "Block: sliding");
+  grip::apply_override(s, "scene.title=Run #3");
+  EXPECT_EQ(s.at("title"), "Run #3");
+  try {
+    grip::apply_override(s, "scene.time={end: 1e-4, end: 2e-4}");
+    ADD_FAILURE() << "no error";
+  } catch (const grip::InputError& e) {
+    const std::string w = e.what();
+    EXPECT_EQ(w.rfind("--set scene.time:", 0), 0u) << w;
+    EXPECT_NE(w.find("scene.time.end: duplicate key"), std::string::npos) << w;
+  }
+  // the same validation as the file: a NaN from --set is refused by the schema
+  Json f = grip::read_scene_file(example_path());
+  grip::apply_override(f, "scene.time.end=.nan");
+  try {
+    grip::resolve_scene(f);
+    ADD_FAILURE() << "no error";
+  } catch (const grip::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.time.end"), std::string::npos) << e.what();
+  }
+}
+
 // Requirement: a value in braces is a YAML flow map, typed as in a scene file (integers,
 // reals, strings, nested lists), and replaces the whole map at its key; a malformed map is an
 // InputError naming the --set key.
@@ -498,7 +539,7 @@ TEST(Override, ValuesGoThroughTheSameValidation) {
             "scene.mesh.cells: must be a list of 3 integers (got 2 entries: [12,6])");
   EXPECT_EQ(set_error("scene.mesh.size=[]"), "scene.mesh.size: must be a list of numbers (got [])");
   EXPECT_EQ(set_error("scene.mesh.cells=[1,,2]"),
-            "scene.mesh.cells: must be a list of integers (got [1,\"\",2])");
+            "scene.mesh.cells: must be a list of integers (got [1,null,2])");
   EXPECT_EQ(set_error("scene.title=12"), "scene.title: must be a string (got 12)");
   EXPECT_EQ(set_error("scene.thermal.enabled=yes"),
             "scene.thermal.enabled: must be true or false (got 'yes')");
