@@ -3,6 +3,7 @@
 #include <set>
 
 #include "fmt/format.h"
+#include "fmt/ranges.h"
 #include "input/schema.hpp"
 
 namespace grip {
@@ -142,10 +143,16 @@ std::vector<std::string> ignored_keys(const Json& s) {
     const bool on =
         t.contains("enabled") && t.at("enabled").is_boolean() && t.at("enabled").get<bool>();
     if (!on) {
+      // one line for the whole block (a thermal block kept switched off has many keys)
+      std::vector<std::string> keys;
       for (const auto& [key, v] : t.items())
-        if (key != "enabled")
-          out.push_back(
-              fmt::format("scene.thermal.{}: ignored with scene.thermal.enabled = false", key));
+        if (key != "enabled") keys.push_back(key);
+      if (keys.size() == 1)
+        out.push_back(
+            fmt::format("scene.thermal.{}: ignored with scene.thermal.enabled = false", keys[0]));
+      else if (keys.size() > 1)
+        out.push_back(fmt::format("scene.thermal: {} ignored with scene.thermal.enabled = false",
+                                  fmt::join(keys, ", ")));
     } else {
       check_choice(t, "scene.thermal", "model", "columns", {},
                    {{"columns", {"columns"}}, {"layer", {"layer"}}}, out);
