@@ -19,7 +19,7 @@ const char* verdict_name(Convergence::Verdict v) {
 }
 
 Convergence assess_convergence(const std::vector<double>& q, double limit, double order,
-                               double ratio) {
+                               double ratio, double uncertainty) {
   Convergence c;
   const size_t n = q.size();
   c.observed_order.assign(n, NAN);
@@ -34,7 +34,8 @@ Convergence assess_convergence(const std::vector<double>& q, double limit, doubl
   // for the observed order (the finer run of an error pair, the middle run of a triple)
   double scale = known ? std::abs(limit) : 0.0;
   for (double v : q) scale = std::max(scale, std::abs(v));
-  const double zero = 1e-12 * scale;
+  const double zero =
+      std::max(1e-12 * scale, known && uncertainty > 0 ? uncertainty * std::abs(limit) : 0.0);
   std::vector<double> s;
   if (known)
     for (double v : q) s.push_back(std::abs(v - limit));
@@ -71,6 +72,13 @@ Convergence assess_convergence(const std::vector<double>& q, double limit, doubl
   }
   c.verdict = Convergence::Verdict::converged;
   c.reason = fmt::format("the {} shrink over the series", what);
+  if (known && uncertainty > 0)
+    for (size_t j = 0; j < s.size(); ++j)
+      if (s[j] == 0) {
+        c.reason += fmt::format(" (within the reference's uncertainty {:.3g} from run {} on)",
+                                uncertainty, j);
+        break;
+      }
   if (with_order) {
     size_t last = n;
     for (size_t i = 0; i < n; ++i)

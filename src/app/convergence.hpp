@@ -11,6 +11,9 @@
 //      with a known limit) lies in [p/2, 2p]:
 //        differences: p_obs(i) = log(d_{i-1} / d_i) / log r, at the middle run i = 1 ... n-2;
 //        errors:      p_obs(i) = log(e_{i-1} / e_i) / log r, at run i = 1 ... n-1.
+// With a known limit of stated relative uncertainty u, errors at or below u |limit| count as 0
+// too: a run within the reference's uncertainty has no observed order, and the finest order
+// above it decides.
 // The coarser observed orders are reported but do not decide (a coarse run may lie before the
 // asymptotic range). A series with fewer than two entries of s (three runs, two with a known
 // limit) cannot be judged; a run without a value (it failed) makes its series not converged.
@@ -30,9 +33,11 @@ struct Convergence {
 
 /// The verdict on q (coarse to fine). limit: the exact value, NaN when unknown. order, ratio:
 /// the assumed order of convergence and the refinement ratio between successive runs; NaN (or
-/// ratio <= 1) when not given: then no observed order and no order check.
+/// ratio <= 1) when not given: then no observed order and no order check. uncertainty: with a
+/// known limit, its relative uncertainty (a reference extrapolated or measured, not exact):
+/// errors at or below uncertainty |limit| are within it and count as zero, as round-off does.
 Convergence assess_convergence(const std::vector<double>& q, double limit, double order,
-                               double ratio);
+                               double ratio, double uncertainty = 0.0);
 
 /// "yes", "no" or "unknown"
 const char* verdict_name(Convergence::Verdict v);

@@ -178,9 +178,15 @@ Json validate_study(Json s) {
   number(q, "to", "study.quantity");
   if (!s.contains("reference")) s["reference"] = Json{{"type", "finest"}};
   Json& r = s["reference"];
-  only_keys(r, "study.reference", {"type", "value", "order", "ratio"});
+  only_keys(r, "study.reference", {"type", "value", "order", "ratio", "uncertainty"});
   const std::string type = r.value("type", std::string("finest"));
   r["type"] = type;
+  if (r.contains("uncertainty") && type != "analytic")
+    throw InputError(
+        "study.reference.uncertainty: only with type analytic (the uncertainty of "
+        "a given value)");
+  if (r.contains("uncertainty") && !(number(r, "uncertainty", "study.reference") >= 0))
+    throw InputError("study.reference.uncertainty: must be >= 0 (relative)");
   if (type == "analytic") {
     number(r, "value", "study.reference");
   } else if (type == "richardson") {
@@ -401,7 +407,8 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
   for (const auto& members : series) {
     std::vector<double> v;
     for (size_t i : members) v.push_back(rows[i].value);
-    verdicts.push_back(assess_convergence(v, type == "analytic" ? vref : NAN, order, ratio));
+    verdicts.push_back(assess_convergence(v, type == "analytic" ? vref : NAN, order, ratio,
+                                          ref.value("uncertainty", 0.0)));
     for (size_t j = 0; j < members.size(); ++j)
       rows[members[j]].order = verdicts.back().observed_order[j];
   }
@@ -448,7 +455,8 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
                    {"value", std::isfinite(vref) ? Json(vref) : Json()},
                    {"run", type == "finest" ? Json(n - 1) : Json()},
                    {"order", std::isfinite(order) ? Json(order) : Json()},
-                   {"ratio", std::isfinite(ratio) ? Json(ratio) : Json()}}},
+                   {"ratio", std::isfinite(ratio) ? Json(ratio) : Json()},
+                   {"uncertainty", ref.value("uncertainty", 0.0)}}},
                  {"errors_reported", reported},
                  {"convergence", Json::array()}};
     for (size_t s = 0; s < series.size(); ++s)

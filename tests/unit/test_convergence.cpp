@@ -22,6 +22,24 @@ std::vector<double> series(double q_inf, double C, double p, double r, int n) {
   return q;
 }
 
+// Requirement: with an analytic limit of stated relative uncertainty u, errors at or below
+// u |limit| count as zero: a finest run within the reference's uncertainty (whose "observed
+// order" is noise of the reference) does not fail the order check; the finest order above it
+// decides, and an error that grows above the uncertainty still fails.
+TEST(Convergence, ErrorsWithinTheReferencesUncertaintyCountAsZero) {
+  const std::vector<double> q = {1.04, 1.01, 1.00005};  // errors 4e-2, 1e-2, 5e-5 against 1
+  const Convergence strict = assess_convergence(q, 1.0, 2.0, 2.0);
+  EXPECT_EQ(strict.verdict, Convergence::Verdict::not_converged) << strict.reason;
+  EXPECT_NEAR(strict.observed_order[2], std::log2(1e-2 / 5e-5), 1e-9);
+  const Convergence within = assess_convergence(q, 1.0, 2.0, 2.0, 1e-3);
+  EXPECT_EQ(within.verdict, Convergence::Verdict::converged) << within.reason;
+  EXPECT_NEAR(within.observed_order[1], 2.0, 1e-9);
+  EXPECT_TRUE(std::isnan(within.observed_order[2]));
+  EXPECT_NE(within.reason.find("within the reference's uncertainty"), std::string::npos);
+  const Convergence grows = assess_convergence({1.04, 1.001, 1.005}, 1.0, 2.0, 2.0, 1e-3);
+  EXPECT_EQ(grows.verdict, Convergence::Verdict::not_converged) << grows.reason;
+}
+
 }  // namespace
 
 TEST(Convergence, SecondOrderSeriesIsConvergedWithObservedOrderTwo) {
