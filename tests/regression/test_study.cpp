@@ -306,6 +306,19 @@ TEST(Study, InputErrorsNameTheKey) {
   reference: {type: finest, order: 2}
 )")),
             "study.reference.ratio: required with order (the observed order needs both)");
+  EXPECT_EQ(input_error(write_study("e8b.yaml", R"(  sweep:
+    scene.mesh.cells: ["[1,1,10]"]
+  quantity: {column: time}
+  reference: {type: finest, uncertainty: 0.01}
+)")),
+            "study.reference.uncertainty: only with type analytic (the uncertainty of a given "
+            "value)");
+  EXPECT_EQ(input_error(write_study("e8c.yaml", R"(  sweep:
+    scene.mesh.cells: ["[1,1,10]"]
+  quantity: {column: time}
+  reference: {type: analytic, value: 1, uncertainty: -0.01}
+)")),
+            "study.reference.uncertainty: must be >= 0 (relative)");
   EXPECT_EQ(input_error(write_study("e9.yaml", R"(  sweep:
     scene.mesh.cells: ["[1,1,10]"]
   quantity: {column: time, scale: 0}
