@@ -143,10 +143,11 @@ std::vector<std::string> ignored_keys(const Json& s) {
     const bool on =
         t.contains("enabled") && t.at("enabled").is_boolean() && t.at("enabled").get<bool>();
     if (!on) {
-      // one line for the whole block (a thermal block kept switched off has many keys)
+      // one line for the whole block (a thermal block kept switched off has many keys);
+      // initial_temperature still gives the temperature outputs
       std::vector<std::string> keys;
       for (const auto& [key, v] : t.items())
-        if (key != "enabled") keys.push_back(key);
+        if (key != "enabled" && key != "initial_temperature") keys.push_back(key);
       if (keys.size() == 1)
         out.push_back(
             fmt::format("scene.thermal.{}: ignored with scene.thermal.enabled = false", keys[0]));
