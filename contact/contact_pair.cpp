@@ -347,9 +347,10 @@ void ContactPair::accumulate(double t, double dt) {
   const std::vector<double>& p = prm_.pcam ? p_pcam_ : p_nodal_;
   for (int s = 0; s < num_slave(); ++s) {
     double* a = &win_[kWin * size_t(s)];
-    if (a[4] < 0) a[4] = energy_[s];  // the window's first step
+    if (a[4] < 0) a[4] = energy_[s], a[6] = rf_energy_[s];  // the window's first step
     if (!inside) continue;
     a[5] = energy_[s] - a[4];
+    a[7] = rf_energy_[s] - a[6];
     const double* vm = &vm_[3 * size_t(s)];
     a[0] += w * p[s];
     a[1] += w * slip_rate_[s];
@@ -360,7 +361,10 @@ void ContactPair::accumulate(double t, double dt) {
 
 double ContactPair::window_energy_per_metre(int s) const {
   if (win_.empty()) return 0.0;
-  const double d = win_[kWin * size_t(s) + 3], A = road_facing_area(s);
+  // the road-facing area of the window's own dissipation (the whole run's keeps changing after
+  // the window closes)
+  const double* a = &win_[kWin * size_t(s)];
+  const double d = a[3], A = a[5] > 0 && a[7] > 0 ? a[7] / a[5] : road_facing_area(s);
   return d > 0 && A > 0 ? window_energy(s) / (A * d) : 0.0;
 }
 
@@ -376,6 +380,8 @@ void ContactPair::export_state(double* out) const {
       // the energy at the start, shifted by 1 so that 0 means "not started" (and no window)
       o[14] = a[4] + 1.0;
       o[15] = a[5];
+      o[16] = a[6];
+      o[17] = a[7];
     }
   }
 }
@@ -390,6 +396,8 @@ void ContactPair::import_state(const double* in) {
       for (int k = 0; k < 4; ++k) a[k] = o[10 + k];
       a[4] = o[14] - 1.0;
       a[5] = o[15];
+      a[6] = o[16];
+      a[7] = o[17];
     }
   }
 }

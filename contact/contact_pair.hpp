@@ -121,11 +121,15 @@ class ContactPair {
   /// node's frictional energy since the window began. Without a window nothing is kept.
   void set_window(double start, double end);
   bool has_window() const { return !win_.empty(); }
+  /// the window's sums back to "not started" (a restart whose window starts after its
+  /// checkpoint)
+  void reset_window() { set_window(win_start_, win_end_); }
   /// one step at t(n) of length dt (called after apply() at t(n))
   void accumulate(double t, double dt);
   /// window means at slave node s (0 before the window or without one): time mean of the
   /// contact pressure (Pa) and slip rate (m/s) over the part of the window run so far, and the
-  /// frictional energy per unit road-facing area per metre of the road's travel (J/m^2/m)
+  /// frictional energy per unit road-facing area per metre of the road's travel (J/m^2/m), the
+  /// road-facing area the dissipation-weighted mean over the window (fixed once it closes)
   double window_pressure(int s) const { return window_mean(s, 0); }
   double window_slip_rate(int s) const { return window_mean(s, 1); }
   double window_energy_per_metre(int s) const;
@@ -135,8 +139,8 @@ class ContactPair {
   /// values per local node (zero off the slave nodes): elastic slip (3), last tangential force
   /// (3), elastic-stick energy, dissipated energy, its road-facing and per-area sums, and the
   /// averaging window's sums (pressure, slip rate, time, travel, energy at its start and
-  /// since).
-  static constexpr int kStateComponents = 16;
+  /// since, the road-facing sum at its start and since).
+  static constexpr int kStateComponents = 18;
   void export_state(double* node_values) const;
   void import_state(const double* node_values);
   /// wall time spent in the nodal areas (nodal and, when used, PCAM) of the steps, s
@@ -161,9 +165,10 @@ class ContactPair {
   std::vector<double> share_;            ///< PCAM contact share of each node
   std::vector<double> rf_energy_;        ///< sum of dissipation x road-facing area, J m^2
   std::vector<double> energy_per_area_;  ///< sum of dissipation / contact area, J/m^2
-  /// averaging window: [s][6] = sum p dt, sum slip_rate dt, sum dt, sum |v_m| dt, the
-  /// dissipated energy at the window's first step (-1 before it), the energy since then
-  static constexpr int kWin = 6;
+  /// averaging window: [s][8] = sum p dt, sum slip_rate dt, sum dt, sum |v_m| dt, the
+  /// dissipated energy at the window's first step (-1 before it), the energy since then, the
+  /// road-facing sum (dissipation x road-facing area) at the first step and since then
+  static constexpr int kWin = 8;
   double win_start_ = 0, win_end_ = 0;
   std::vector<double> win_;
   double window_mean(int s, int k) const {

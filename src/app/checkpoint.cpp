@@ -64,6 +64,8 @@ void Simulation::write_checkpoint() {
       exact_->save(b);
       ck.put("history.exact_times", b);
     }
+    const Json& win = scene_.at("output").at("average_window");
+    ck.put("output.average_window", {win.at("start").get<double>(), win.at("end").get<double>()});
     for (const auto& [key, value] : fingerprint()) ck.put_text("scene " + key, value);
     ck.put_text("ranks", std::to_string(ex_->size()));
   }
@@ -194,6 +196,30 @@ double Simulation::read_checkpoint() {
           local[kc * size_t(i) + k] = G.at(kc * size_t(lm_.node_gid[i]) + k);
       p.pair->import_state(local.data());
     }
+    // output.average_window changed at the restart: a window that starts after the checkpoint
+    // starts afresh; one that started before it cannot (its sums before the checkpoint are the
+    // old window's, or none)
+    {
+      const Json& win = scene_.at("output").at("average_window");
+      const double w0 = win.at("start"), w1 = win.at("end");
+      const std::vector<double> old = ck.has("output.average_window")
+                                          ? ck.get("output.average_window")
+                                          : std::vector<double>{0.0, 0.0};
+      const bool on = w0 > 0 || w1 > 0;
+      if (on && (old.at(0) != w0 || old.at(1) != w1)) {
+        if (w0 < ls_.t * (1 - 1e-12))
+          throw InputError(fmt::format(
+              "scene.output.average_window: [{:.6g}, {:.6g}] s differs from the checkpoint's "
+              "{} and starts before its time {:.6g} s: the window's sums before the checkpoint "
+              "are not known (a restart can change a window that starts after it)",
+              w0, w1,
+              old.at(0) > 0 || old.at(1) > 0
+                  ? fmt::format("[{:.6g}, {:.6g}] s", old.at(0), old.at(1))
+                  : std::string("(none)"),
+              ls_.t));
+        for (auto& p : pairs_) p.pair->reset_window();
+      }
+    }
     if (thermal_) {
       const int nc = thermal_->node_components();
       const auto& G = ck.get("thermal.nodes");
@@ -217,6 +243,8 @@ double Simulation::read_checkpoint() {
       }
       thermal_->import_state(local.data(), ck.get("thermal.scalars"), banks, T_node_.data());
     }
+  } catch (const InputError&) {
+    throw;  // a mismatch of the scene and the checkpoint, named
   } catch (const std::exception& e) {
     throw InputError(fmt::format("--restart {}: checkpoint incomplete: {}", dir, e.what()));
   }

@@ -150,7 +150,8 @@ std::vector<OutputEntry> build() {
       "Time mean over output.average_window of the slip rate; 0 without a window.");
   add(kN, "frictional_energy_per_metre", "J/m^2/m",
       "Frictional energy dissipated at the node in output.average_window per unit of its "
-      "road-facing area, per metre of the road's travel under it (the wear input; times "
+      "road-facing area (the dissipation-weighted mean over the window, so the map is fixed "
+      "once the window closes), per metre of the road's travel under it (the wear input; times "
       "road_facing_area and the travel, the nodes sum to the window's frictional "
       "dissipation); 0 without a window.");
   // ---- per element

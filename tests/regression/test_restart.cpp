@@ -283,3 +283,71 @@ TEST(Restart, FinishedRunContinuesFromItsEnd) {
   EXPECT_NEAR(sj["restarted_from"]["time"].get<double>(), 0.005, 1e-12);
   EXPECT_NEAR(r.history.back()[r.column("time")], 0.006, 1e-12);
 }
+
+namespace {
+
+/// The named node field of the last frame of DIR/fields.h5, and of every frame.
+grip_test::Frames window_frames(const fs::path& dir) {
+  return grip_test::read_frames((dir / "fields.h5").string(),
+                                {"mean_contact_pressure", "frictional_energy_per_metre"});
+}
+
+grip::Json window_scene(double start, double end) {
+  grip::Json s = scene();
+  s["output"]["average_window"] = {{"start", start}, {"end", end}};
+  s["output"]["field_interval"] = 5e-4;
+  return grip::resolve_scene(s);
+}
+
+}  // namespace
+
+// Requirement: output.average_window through a restart. A restart whose window differs from
+// the checkpoint's and starts after it starts the window afresh: its maps equal those of a run
+// that had that window from t = 0 (bit for bit: the mechanics is the same); one whose changed
+// window started before the checkpoint is an input error (its sums before the checkpoint are
+// not known; before, the old window's sums were carried into the new one, 2 times off on a
+// tire). And the energy map is fixed once its window closes (its road-facing area is the
+// window's own, not the whole run's, which keeps changing).
+TEST(Restart, ChangedAveragingWindow) {
+  const fs::path dir = kDir / "window";
+  fs::remove_all(dir);
+  grip::RunOptions o;
+  o.output_dir = (dir / "a").string();
+  grip::run_scene(window_scene(0.001, 0.006), o);  // checkpoint at 4 ms, window since 1 ms
+  o.output_dir = (dir / "b").string();
+  grip::run_scene(window_scene(0.005, 0.006), o);  // the new window from t = 0
+  grip::RunOptions re;
+  re.output_dir = (dir / "r").string();
+  re.restart_dir = (dir / "a").string();
+  grip::run_scene(window_scene(0.005, 0.006), re);
+  const grip_test::Frames fb = window_frames(dir / "b"), fr = window_frames(dir / "r");
+  ASSERT_EQ(fb.time.size(), fr.time.size());
+  double scale = 0;
+  for (double v : fb.fields[1].back()) scale = std::max(scale, v);
+  EXPECT_GT(scale, 0.0);  // not vacuous: the block dissipates in the window
+  EXPECT_EQ(fr.fields[0].back(), fb.fields[0].back());
+  EXPECT_EQ(fr.fields[1].back(), fb.fields[1].back());
+  // a changed window that started before the checkpoint
+  re.output_dir = (dir / "r2").string();
+  try {
+    grip::run_scene(window_scene(0.003, 0.006), re);
+    ADD_FAILURE() << "no error";
+  } catch (const grip::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("scene.output.average_window: [0.003, 0.006] s differs "
+                                          "from the checkpoint's [0.001, 0.006] s",
+                                          0),
+              0u)
+        << e.what();
+  }
+  // the energy map after its window closed (4.5 ms): the same in every later frame
+  o.output_dir = (dir / "c").string();
+  grip::run_scene(window_scene(0.003, 0.0045), o);
+  const grip_test::Frames fc = window_frames(dir / "c");
+  size_t after = 0;
+  for (size_t k = 0; k < fc.time.size(); ++k)
+    if (fc.time[k] > 0.0046) {
+      ++after;
+      EXPECT_EQ(fc.fields[1][k], fc.fields[1].back()) << "frame at " << fc.time[k];
+    }
+  EXPECT_GE(after, 3u);
+}

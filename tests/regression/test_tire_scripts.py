@@ -63,6 +63,9 @@ except (KeyError, ValueError, FileNotFoundError) as e:
 r = sh([fp, static, "--vmax", "50", "-o", "clipped.png"])
 check(r.returncode == 0 and os.path.getsize(os.path.join(elsewhere, "clipped.png")) > 1000,
       f"tire_footprint --vmax 50 -o clipped.png: exit {r.returncode}")
+r = sh([fp, static, "--frame", "99"])
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
+      f"tire_footprint --frame 99 (out of range): exit {r.returncode}, {r.stderr.strip()}")
 r = sh([fp, static, "--vmax", "0"])
 check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
       f"tire_footprint --vmax 0: exit {r.returncode}, {r.stderr.strip()}")
@@ -123,6 +126,21 @@ try:
         check(os.path.getsize(os.path.join(st, f)) > 500, f"{f} written")
 except (KeyError, IndexError, ValueError, FileNotFoundError) as e:
     check(False, f"tire_study results parsed: {e}")
+# results.json is strict JSON (no NaN: a hold's error over one pitch is null)
+txt = open(os.path.join(st, "results.json")).read() if os.path.isfile(
+    os.path.join(st, "results.json")) else ""
+check("NaN" not in txt and "Infinity" not in txt, "results.json without NaN or Infinity")
+# scripts/plot_tire draws the study's curves again, from another directory; refuses a run
+# directory without results.json
+pt = os.path.join(repo, "scripts", "plot_tire")
+r = sh([pt, st, "-o", os.path.join(work, "curves")])
+check(r.returncode == 0 and all(
+    os.path.isfile(os.path.join(work, "curves", f"tire_curves_{k}.png")) and
+    os.path.getsize(os.path.join(work, "curves", f"tire_curves_{k}.png")) > 500
+    for k in ("fy", "mz", "fx")), f"plot_tire: exit {r.returncode}, three PNGs {r.stderr[-200:]}")
+r = sh([pt, work])
+check(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1,
+      f"plot_tire on a directory without results.json: exit {r.returncode}, {r.stderr.strip()}")
 # --reuse goes on from the free-rolling checkpoint: not run again, its recorded wall time kept
 wt_path = os.path.join(st, "wall_times.json")
 wt0 = json.load(open(wt_path))["smooth/pcam"] if os.path.isfile(wt_path) else {}
