@@ -205,7 +205,7 @@ double Simulation::read_checkpoint() {
       const std::vector<double> old = ck.has("output.average_window")
                                           ? ck.get("output.average_window")
                                           : std::vector<double>{0.0, 0.0};
-      const bool on = w0 > 0 || w1 > 0;
+      const bool on = !pairs_.empty() && pairs_.front().pair->has_window();
       if (on && (old.at(0) != w0 || old.at(1) != w1)) {
         if (w0 < ls_.t * (1 - 1e-12))
           throw InputError(fmt::format(

@@ -28,11 +28,24 @@ std::string scene_dir_of(const std::string& file) {
 }
 
 // The resolved scene, its file paths absolute; `warnings` gets the keys of the scene as written
-// that its choices ignore.
+// that its choices ignore. `directory`, when given, gets scene.output.directory as soon as the
+// file and each --set are read, so that an input error of the schema's checks can leave its
+// summary where the run would have written.
 grip::Json load_scene(const std::string& file, const std::vector<std::string>& sets,
-                      std::vector<std::string>& warnings) {
+                      std::vector<std::string>& warnings, std::string* directory = nullptr) {
   grip::Json scene = grip::read_scene_file(file);
-  for (const auto& s : sets) grip::apply_override(scene, s);
+  auto note_directory = [&] {
+    if (!directory || !scene.is_object() || !scene.contains("output")) return;
+    const grip::Json& o = scene["output"];
+    if (o.is_object() && o.contains("directory") && o["directory"].is_string() &&
+        !o["directory"].get<std::string>().empty())
+      *directory = o["directory"].get<std::string>();
+  };
+  note_directory();
+  for (const auto& s : sets) {
+    grip::apply_override(scene, s);
+    note_directory();
+  }
   grip::Json resolved = grip::resolve_scene(scene);
   warnings = grip::ignored_keys(scene);
   return grip::anchor_paths(resolved, scene_dir_of(file));
@@ -164,20 +177,9 @@ int main(int argc, char** argv) {
       dir_ok = false;
       throw grip::InputError("--output: must be a directory path (got '')");
     }
-    if (!given) {
-      // the directory this scene's run would write to, known as soon as the file parses: an
-      // error of the schema's checks leaves its summary there, not in the default directory
-      grip::Json raw = grip::read_scene_file(file);
-      for (const auto& s : sets) try {
-          grip::apply_override(raw, s);
-        } catch (const grip::InputError&) {
-        }
-      if (raw.is_object() && raw.contains("output") && raw["output"].is_object() &&
-          raw["output"].contains("directory") && raw["output"]["directory"].is_string() &&
-          !raw["output"]["directory"].get<std::string>().empty())
-        dir = raw["output"]["directory"].get<std::string>();
-    }
-    scene = load_scene(file, sets, warnings);
+    // without --output: the scene's directory, known as soon as the file parses (an error of
+    // the schema's checks leaves its summary there, not in the default directory)
+    scene = load_scene(file, sets, warnings, given ? nullptr : &dir);
     if (!given) dir = scene.at("output").at("directory").get<std::string>();
     scene["output"]["directory"] = dir;
     // the output directory, made before anything runs: a path that cannot be one is bad input

@@ -235,6 +235,31 @@ Json sweep_variant(const Json& scene, const Json& sweep, size_t i) {
   return s;
 }
 
+namespace {
+
+// value(h) of a run: the quantity's column in history row h, or the probe's mean of that row;
+// an InputError when the run has no such column or probe (r must outlive the function)
+std::function<double(size_t)> quantity_of(const RunResult& r, const std::string& column,
+                                          const std::string& probe) {
+  if (probe.empty()) {
+    const auto c = std::find(r.columns.begin(), r.columns.end(), column);
+    if (c == r.columns.end())
+      throw InputError(
+          fmt::format("study.quantity.column: '{}' is not a history column of the scene", column));
+    const size_t k = size_t(c - r.columns.begin());
+    return [&r, k](size_t h) { return r.history[h][k]; };
+  }
+  const auto p = std::find(r.probe_names.begin(), r.probe_names.end(), probe);
+  if (p == r.probe_names.end())
+    throw InputError(fmt::format(
+        "study.quantity.probe: '{}' is not a probe of the scene (scene.output.probes)", probe));
+  const size_t at_value =
+      Probes::kValues * size_t(p - r.probe_names.begin()) + size_t(Probes::value_index(column));
+  return [&r, at_value](size_t h) { return r.probe_history[h][at_value]; };
+}
+
+}  // namespace
+
 int run_study(const std::string& file, const std::string& output_override, bool root) {
   return run_study(read_study(file), std::filesystem::path(file).parent_path().string(),
                    output_override, root);
@@ -280,13 +305,7 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
     if (o.scene_dir.empty()) o.scene_dir = ".";
     o.quiet = true;  // its runs give the warnings
     const RunResult c = check_scene(scenes[0], o);
-    if (probe.empty() && std::find(c.columns.begin(), c.columns.end(), column) == c.columns.end())
-      throw InputError(
-          fmt::format("study.quantity.column: '{}' is not a history column of the scene", column));
-    if (!probe.empty() &&
-        std::find(c.probe_names.begin(), c.probe_names.end(), probe) == c.probe_names.end())
-      throw InputError(fmt::format(
-          "study.quantity.probe: '{}' is not a probe of the scene (scene.output.probes)", probe));
+    quantity_of(c, column, probe);  // throws if it is not there
   }
   // the output directory, made before anything runs: a path that cannot be one is bad input
   {
@@ -319,26 +338,7 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
       row.wall = r.wall_time_s;
       row.steps = r.steps;
       const int ct = r.column("time");
-      // value(h): the quantity's column in history row h (or the probe's mean of that row)
-      std::function<double(size_t)> value;
-      if (probe.empty()) {
-        int c = -1;
-        for (size_t k = 0; k < r.columns.size(); ++k)
-          if (r.columns[k] == column) c = static_cast<int>(k);
-        if (c < 0)
-          throw InputError(fmt::format(
-              "study.quantity.column: '{}' is not a history column of the scene", column));
-        value = [&r, c](size_t h) { return r.history[h][c]; };
-      } else {
-        const auto p = std::find(r.probe_names.begin(), r.probe_names.end(), probe);
-        if (p == r.probe_names.end())
-          throw InputError(fmt::format(
-              "study.quantity.probe: '{}' is not a probe of the scene (scene.output.probes)",
-              probe));
-        const size_t at_value = Probes::kValues * size_t(p - r.probe_names.begin()) +
-                                size_t(Probes::value_index(column));
-        value = [&r, at_value](size_t h) { return r.probe_history[h][at_value]; };
-      }
+      const std::function<double(size_t)> value = quantity_of(r, column, probe);
       if (at == "final") {
         row.value = value(r.history.size() - 1);
       } else {

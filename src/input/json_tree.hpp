@@ -18,10 +18,6 @@ Json read_scene_file(const std::string& path);
 /// The same for any top-level key (`study` files): the tree under `top`.
 Json read_yaml_tree(const std::string& path, const std::string& top);
 
-/// A YAML flow map (`{C10: 5.0e6, model: neo_hookean}`, the value of a --set) as a tree, its
-/// scalars typed as in a scene file; `where` names it in errors.
-Json parse_yaml_map(const std::string& text, const std::string& where);
-
 /// Any one-line YAML value (scalar, flow list, flow map) as a tree, typed as in a scene file
 /// (the YAML 1.2 core schema: true/True/TRUE, .nan, ~, ...); `key` (the --set key path) names
 /// it and its entries in errors: "--set scene.time:1:13: scene.time.end: duplicate key 'end'".

@@ -388,13 +388,6 @@ Json read_yaml_tree(const std::string& path, const std::string& top) {
   return out.is_null() ? Json::object() : out;
 }
 
-Json parse_yaml_map(const std::string& text, const std::string& where) {
-  const Json v = parse_yaml_value(text, where);
-  if (!v.is_object())
-    throw InputError(fmt::format("malformed map '{}': expected {{key: value, ...}}", text));
-  return v;
-}
-
 Json parse_yaml_value(const std::string& text, const std::string& key) {
   YAML::Node n;
   try {

@@ -6,7 +6,7 @@
 // slid open again (7 nodes between the frames of 2.7-3.0 ms). Frames every 0.1 ms.
 // Checked with it: every node's frictional energy never decreases and the nodes sum to
 // frictional_dissipation; the heat entering the body is beta times that energy.
-#include <fstream>
+#include <algorithm>
 #include <string>
 #include <vector>
 
