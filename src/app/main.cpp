@@ -1,7 +1,8 @@
 // The grip command line: run, check, schema, outputs, study, --version.
 // Exit codes: 0 ok, 1 anything else, 2 input error, 3 numerical failure, 128 + the signal after
-// SIGTERM (143) or SIGINT (130) stopped a run; every non-zero exit of `run` prints one line to
-// stderr and leaves summary.json with the status.
+// SIGTERM (143) or SIGINT (130) stopped a run; every non-zero exit of `run` and `study` prints
+// one line to stderr and leaves summary.json with the status (a command line that does not parse
+// included: then in the directory the command would have written).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -70,6 +71,76 @@ void early_summary(const std::string& dir, const std::string& status, const std:
   }
 }
 
+// The launcher's rank and size (Open MPI, MPICH/PMI) before MPI starts; 0 and 1 without one.
+int launcher_value(const char* ompi, const char* pmi, int fallback) {
+  const char* v = std::getenv(ompi);
+  if (!v) v = std::getenv(pmi);
+  return v ? std::atoi(v) : fallback;
+}
+
+// The output directory of a study that stopped with an error: --output, else the study
+// file's `output` as far as it reads, else the default out/study.
+std::string study_summary_dir(const std::string& file, const std::string& output) {
+  if (!output.empty()) return output;
+  std::string dir = "out/study";
+  try {
+    const grip::Json st = grip::read_yaml_tree(file, "study");
+    if (st.is_object() && st.contains("output") && st["output"].is_string() &&
+        !st["output"].get<std::string>().empty())
+      dir = st["output"].get<std::string>();
+  } catch (...) {
+  }
+  return dir;
+}
+
+// Where a command line that could not be parsed leaves its summary: `run` and `study` write
+// one (their non-zero exits always do), `check`, `schema`, `outputs` have no output directory.
+// The directory is the one the command would have written: --output, else the scene's
+// output.directory (with the --set overrides that read) or the study's output, else the
+// default. Read from argv by hand, since the parser refused it; "" for no summary.
+std::string unparsed_summary_dir(int argc, char** argv) {
+  if (argc < 2) return "";
+  const std::string command = argv[1];
+  if (command != "run" && command != "study") return "";
+  std::string file, output;
+  std::vector<std::string> sets;
+  bool have_output = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string& to) {
+      if (i + 1 < argc) to = argv[++i];
+    };
+    if (a == "--output" || a == "-o") {
+      value(output);
+      have_output = true;
+    } else if (a.rfind("--output=", 0) == 0) {
+      output = a.substr(9);
+      have_output = true;
+    } else if (a == "--set") {
+      std::string v;
+      value(v);
+      sets.push_back(v);
+    } else if (a.rfind("--set=", 0) == 0) {
+      sets.push_back(a.substr(6));
+    } else if (a == "--restart") {
+      std::string v;
+      value(v);
+    } else if (!a.empty() && a[0] != '-' && file.empty()) {
+      file = a;
+    }
+  }
+  if (have_output) return output;
+  if (command == "study") return study_summary_dir(file, "");
+  std::string dir = "out";
+  if (file.empty()) return dir;
+  try {
+    std::vector<std::string> warnings;
+    load_scene(file, sets, warnings, &dir);  // notes the directory as far as it reads
+  } catch (...) {
+  }
+  return dir;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,9 +174,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const char* launcher_rank = std::getenv("OMPI_COMM_WORLD_RANK");
-    if (!launcher_rank) launcher_rank = std::getenv("PMI_RANK");
-    const bool first = !launcher_rank || std::string(launcher_rank) == "0";
+    const bool first = launcher_value("OMPI_COMM_WORLD_RANK", "PMI_RANK", 0) == 0;
     if (e.get_exit_code() == 0) {  // --help, --version
       if (first) app.exit(e);
       return 0;
@@ -114,12 +183,17 @@ int main(int argc, char** argv) {
       const std::string command = argc > 1 ? argv[1] : "";
       const bool known = command == "run" || command == "check" || command == "schema" ||
                          command == "outputs" || command == "study";
+      std::string line;
       if (!command.empty() && command[0] != '-' && !known)
-        std::cerr << "input error: unknown command '" << command
-                  << "' (expected run, check, schema, outputs or study; grip --help)\n";
+        line = "unknown command '" + command +
+               "' (expected run, check, schema, outputs or study; grip --help)";
       else
-        std::cerr << "input error: " << e.what() << " (grip " << (known ? command + " " : "")
-                  << "--help)\n";
+        line = std::string(e.what()) + " (grip " + (known ? command + " " : "") + "--help)";
+      std::cerr << "input error: " << line << "\n";
+      const std::string dir = unparsed_summary_dir(argc, argv);
+      if (!dir.empty())
+        early_summary(dir, "input_error", line,
+                      launcher_value("OMPI_COMM_WORLD_SIZE", "PMI_SIZE", 1));
     }
     return 2;
   }
@@ -157,10 +231,16 @@ int main(int argc, char** argv) {
     try {
       return grip::run_study(file, output, root);
     } catch (const grip::InputError& e) {
-      if (root) std::cerr << "input error: " << e.what() << "\n";
+      if (root) {
+        std::cerr << "input error: " << e.what() << "\n";
+        early_summary(study_summary_dir(file, output), "input_error", e.what(), ranks);
+      }
       return 2;
     } catch (const std::exception& e) {
-      if (root) std::cerr << "error: " << e.what() << "\n";
+      if (root) {
+        std::cerr << "error: " << e.what() << "\n";
+        early_summary(study_summary_dir(file, output), "error", e.what(), ranks);
+      }
       return 1;
     }
   }

@@ -1,5 +1,6 @@
 #include "app/study.hpp"
 
+#include <Tpetra_Core.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "app/simulation.hpp"
 #include "common/error.hpp"
 #include "fmt/format.h"
+#include "output/summary.hpp"
 
 namespace grip {
 
@@ -267,6 +269,7 @@ int run_study(const std::string& file, const std::string& output_override, bool 
 
 int run_study(const Json& study, const std::string& study_dir, const std::string& output_override,
               bool root) {
+  const auto started = std::chrono::steady_clock::now();
   const Json st = validate_study(study);
   std::filesystem::path scene_file = st.at("scene").get<std::string>();
   if (scene_file.is_relative()) scene_file = std::filesystem::path(study_dir) / scene_file;
@@ -317,9 +320,9 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
                                    ec ? ec.message() : "not a directory"));
   }
   struct Row {
-    double wall = 0, value = NAN, error = NAN, order = NAN;
+    double wall = 0, value = NAN, error = NAN, order = NAN, energy_error = 0;
     long steps = 0;
-    std::string status = "ok", label;
+    std::string status = "ok", label, message;
     size_t series = 0;
   };
   std::vector<Row> rows(n);
@@ -337,6 +340,7 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
       const RunResult r = run_scene(scenes[i], o);
       row.wall = r.wall_time_s;
       row.steps = r.steps;
+      row.energy_error = r.max_energy_error;
       const int ct = r.column("time");
       const std::function<double(size_t)> value = quantity_of(r, column, probe);
       if (at == "final") {
@@ -357,6 +361,7 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
       row.value = scale * (row.value - offset);
     } catch (const NumericalFailure& e) {
       row.status = "numerical_failure";
+      row.message = e.what();
       code = 3;
       if (root) fmt::print(stderr, "study: run {} failed: {}\n", i, e.what());
     }
@@ -465,6 +470,34 @@ int run_study(const Json& study, const std::string& study_dir, const std::string
                                      {"converged", verdict_name(verdicts[s].verdict)},
                                      {"reason", verdicts[s].reason}});
     std::ofstream(out + "/study.json") << meta.dump(2) << "\n";
+    // summary.json as a run writes one: the status of the whole study (numerical_failure when
+    // a run failed), its steps and wall time, and the study as read
+    {
+      long steps = 0;
+      double energy_error = 0;
+      Json failed = Json::array();
+      std::string message;
+      for (size_t i = 0; i < n; ++i) {
+        steps += rows[i].steps;
+        energy_error = std::max(energy_error, rows[i].energy_error);
+        if (rows[i].status != "ok") {
+          failed.push_back(i);
+          if (message.empty()) message = fmt::format("study run {}: {}", i, rows[i].message);
+        }
+      }
+      Json sum = {
+          {"status", code == 0 ? "ok" : "numerical_failure"},
+          {"steps", steps},
+          {"wall_time_s",
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()},
+          {"ranks", Tpetra::getDefaultComm()->getSize()},
+          {"max_energy_error", energy_error},
+          {"runs", n},
+          {"failed_runs", failed},
+          {"study", st}};
+      if (!message.empty()) sum["message"] = message;
+      write_summary(out, sum);
+    }
     if (reported)
       fmt::print(stderr, "study: reference {} = {:.10g} ({}); table {}\n", name, vref, type, csv);
     else

@@ -18,7 +18,8 @@
 // (label, the swept keys, wall_time_s, steps, quantity, value, error, observed_order,
 // converged, status), <output>/study.json the title, the keys that vary, the reference and the
 // convergence verdict of each series (src/app/convergence.hpp), and scripts/plot_study turns
-// them into <output>/study.png. Where the reference comes from the runs (finest, richardson)
+// them into <output>/study.png; <output>/summary.json has the study's status, steps, wall
+// time and failed runs. Where the reference comes from the runs (finest, richardson)
 // and its series does not converge, the error column is left empty.
 #include <string>
 

@@ -236,6 +236,12 @@ std::vector<OutputEntry> build() {
       "Contact-node friction lookups outside the friction table (clamped to its edges).");
   add(kS, "final.<column>", "", "The last history row, column by column (units as history.csv).");
   add(kS, "scene", "", "The resolved scene (every key with its default; docs/input.md).");
+  add(kS, "runs", "1",
+      "A study's summary.json (in the study's output directory; docs/studies.md): the runs of "
+      "the sweep. There status, message, ranks are as above, steps and wall_time_s those of the "
+      "whole study, max_energy_error the largest of its runs.");
+  add(kS, "failed_runs", "", "A study's: the indices of the runs that failed (run_<i>).");
+  add(kS, "study", "", "A study's: the study file as read, every default filled in.");
   return t;
 }
 

@@ -178,9 +178,38 @@ TEST(Cli, UsageErrorsExit2) {
   r = grip(dir, "run");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("FILE is required"), std::string::npos) << r.err;
+  // a run without a scene leaves its status where such a run writes: the default directory
+  EXPECT_EQ(read_json(dir / "out" / "summary.json").at("status"), "input_error");
+  fs::remove_all(dir / "out");
   r = grip(dir, "check '" + kExample + "' --bogus");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
+  // check writes no output, so no summary either
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Cli, CommandLineThatDoesNotParseWritesTheStatus) {
+  // run and study always leave summary.json on a non-zero exit, even when the parser refused
+  // the command line: in --output, else where the scene (or study) would have written
+  const auto dir = test_dir("unparsed");
+  GripRun r = grip(dir, "run '" + kExample + "' --bogus --output o1");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
+  auto s = read_json(dir / "o1" / "summary.json");
+  EXPECT_EQ(s.at("status"), "input_error");
+  EXPECT_NE(s.at("message").get<std::string>().find("--bogus"), std::string::npos);
+  EXPECT_EQ(s.at("ranks"), 1);
+  r = grip(dir, "run --output=o2 '" + kExample + "' extra");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(read_json(dir / "o2" / "summary.json").at("status"), "input_error");
+  // without --output: the scene's directory, after the --set overrides that read
+  r = grip(dir, "run '" + kExample + "' --set scene.output.directory=o3 --bogus");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(read_json(dir / "o3" / "summary.json").at("status"), "input_error");
+  std::ofstream(dir / "study.yaml") << "study:\n  scene: x.yaml\n  output: o4\n";
+  r = grip(dir, "study study.yaml --bogus");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(read_json(dir / "o4" / "summary.json").at("status"), "input_error");
 }
 
 TEST(Cli, RunWithABadValueExits2AndWritesTheStatus) {
@@ -767,6 +796,10 @@ TEST(Cli, StudyRefusesBeforeItRuns) {
   EXPECT_EQ(r.err,
             "input error: study.quantity.column: 'nope' is not a history column of the scene\n");
   EXPECT_FALSE(fs::exists(dir / "st" / "run_0"));
+  // the study's summary.json has the status and the line
+  auto s = read_json(dir / "st" / "summary.json");
+  EXPECT_EQ(s.at("status"), "input_error");
+  EXPECT_EQ(s.at("message"), "study.quantity.column: 'nope' is not a history column of the scene");
   study("badscene.yaml", "bad_scene.yaml", "internal_energy");
   r = grip(dir, "study badscene.yaml");
   EXPECT_EQ(r.rc, 2);
@@ -781,6 +814,23 @@ TEST(Cli, StudyRefusesBeforeItRuns) {
             std::string::npos)
       << r.err;
   EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
+}
+
+TEST(Cli, StudyWithAFailedRunExits3AndSaysSoInItsSummary) {
+  // run 1's fixed step is ten times the stable one: it fails, the study records it and goes on
+  const auto dir = test_dir("study_failed_run");
+  std::ofstream(dir / "st.yaml") << "study:\n  scene: '" << kExample
+                                 << "'\n  sweep: {scene.time.dt: [0.0, 1.0e-4, 0.0]}\n"
+                                    "  quantity: {column: internal_energy}\n  output: st\n";
+  const GripRun r = grip(dir, "study st.yaml");
+  EXPECT_EQ(r.rc, 3) << r.err;
+  const auto s = read_json(dir / "st" / "summary.json");
+  EXPECT_EQ(s.at("status"), "numerical_failure");
+  EXPECT_EQ(s.at("runs"), 3);
+  EXPECT_EQ(s.at("failed_runs"), nlohmann::json::array({1}));
+  EXPECT_EQ(s.at("message").get<std::string>().rfind("study run 1: element ", 0), 0u)
+      << s.at("message");
+  EXPECT_EQ(read_json(dir / "st" / "run_1" / "summary.json").at("status"), "numerical_failure");
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "app/study.hpp"
 #include "common/error.hpp"
+#include "nlohmann/json.hpp"
 
 namespace fs = std::filesystem;
 
@@ -94,6 +95,19 @@ TEST(Study, AnalyticReferenceTableAndConvergence) {
   // the work error falls under refinement (measured 4.8e-4, 3.4e-4, 1.7e-4)
   EXPECT_LT(err[2], err[1]);
   EXPECT_LT(err[1], err[0]);
+  // the study's own summary.json: the status, the runs' steps summed, the study as read
+  std::ifstream in(out / "summary.json");
+  ASSERT_TRUE(in.good());
+  const auto sum = nlohmann::json::parse(in);
+  EXPECT_EQ(sum.at("status"), "ok");
+  EXPECT_EQ(sum.at("runs"), 3);
+  EXPECT_TRUE(sum.at("failed_runs").empty());
+  long steps = 0;
+  for (size_t i = 1; i < rows.size(); ++i) steps += std::stol(rows[i][3]);
+  EXPECT_EQ(sum.at("steps").get<long>(), steps);
+  EXPECT_GT(sum.at("wall_time_s").get<double>(), 0.0);
+  EXPECT_EQ(sum.at("ranks"), 1);
+  EXPECT_EQ(sum.at("study").at("reference").at("value"), 1.8e-6);
 }
 
 TEST(Study, FinestAndRichardsonReferences) {
