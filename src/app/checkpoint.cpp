@@ -34,6 +34,22 @@ std::map<std::string, std::string> Simulation::fingerprint() const {
   f["contact pairs"] =
       names(pairs_, [](const auto& p) { return p.name.empty() ? "(one)" : p.name; });
   f["thermal"] = thermal_ ? "on" : "off";
+  if (thermal_) {
+    // what the thermal unknowns and totals of the checkpoint mean: the heat stored is
+    // rho c (T - T0) over the columns, the heat to the road (1 - beta) times the dissipation;
+    // a restart with other values would mix the two (the road, air and solver keys may change)
+    const Json& th = scene_.at("thermal");
+    auto text = [](const Json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); };
+    for (const char* k :
+         {"model", "conductivity", "density", "specific_heat", "initial_temperature"})
+      f[std::string("thermal.") + k] = text(th.at(k));
+    const std::string model = th.at("model"), partition = th.at("partition").at("type");
+    f["thermal.partition.type"] = partition;
+    const char* share = partition == "fixed" ? "beta" : "road_effusivity";
+    f[std::string("thermal.partition.") + share] = text(th.at("partition").at(share));
+    for (const auto& [k, v] : th.at(model).items()) f["thermal." + model + "." + k] = text(v);
+    f["thermal slave faces"] = std::to_string(slave_faces_global_.size());
+  }
   return f;
 }
 
@@ -136,8 +152,12 @@ double Simulation::read_checkpoint() {
     if (theirs != mine)
       throw InputError(
           fmt::format("--restart {}: the checkpoint is of another scene: {} {} (this "
-                      "scene: {})",
-                      dir, key, theirs.empty() ? "none" : theirs, mine));
+                      "scene: {}){}",
+                      dir, key, theirs.empty() ? "none" : theirs, mine,
+                      key.rfind("thermal.", 0) == 0
+                          ? "; the checkpoint's temperatures and heat totals hold for its own "
+                            "thermal material, partition and discretisation"
+                          : ""));
   }
   const int ranks = std::stoi(ck.text("ranks").empty() ? "0" : ck.text("ranks"));
   try {

@@ -300,9 +300,11 @@ int main(int argc, char** argv) {
       std::string ind = fmt::format("penetration {:.2e} of face length, hourglass {:.2f} %",
                                     r.max_penetration, 100 * r.max_hourglass_share);
       if (!r.thermal.empty())
-        ind += fmt::format(", CVODE local error {:.2e}, coupling lag {:.2e}",
+        ind += fmt::format(", CVODE local error {:.2e}, coupling lag {}",
                            r.thermal.at("est_local_error").get<double>(),
-                           r.thermal.at("coupling_lag").get<double>());
+                           r.thermal.at("coupling_lag").is_number()
+                               ? fmt::format("{:.2e}", r.thermal.at("coupling_lag").get<double>())
+                               : std::string("not measured (under two intervals with power)"));
       std::string times;
       for (const auto& [k, v] : r.timers.items())
         if (k == "elements_s" || k == "contact_s" || k == "thermal_s" || k == "output_s")

@@ -321,6 +321,26 @@ void Simulation::assemble() {
           "scene.thermal.enabled: the thermal model heats one contact pair (scene.contact has "
           "{}); give the heated surfaces as one pair",
           pairs_.size()));
+    const Json& th = scene_.at("thermal");
+    const double T0 = th.at("initial_temperature"),
+                 T_max = scene_.at("watchdog").at("max_temperature");
+    if (!(T0 < T_max))
+      throw InputError(fmt::format(
+          "scene.thermal.initial_temperature: {:.6g} K is not below "
+          "scene.watchdog.max_temperature = {:.6g} K (the run would stop at its first sync)",
+          T0, T_max));
+    if (th.at("model") == "columns") {
+      // the thinnest and the thickest cell differ by grading^(cells - 1): past 1e12 the
+      // column's matrix (conductances k / dz) is singular to double precision
+      const double g = th.at("columns").at("grading"), n = th.at("columns").at("cells");
+      const double spread = std::pow(g, n - 1);
+      if (!(spread <= 1e12))
+        throw InputError(fmt::format(
+            "scene.thermal.columns: grading^(cells - 1) = {:.3g} is above 1e12 (cells {:.0f}, "
+            "grading {:.6g}): the thinnest and thickest cells differ by more than the column's "
+            "matrix resolves in double precision; use fewer cells or a smaller grading",
+            spread, n, g));
+    }
     thermal_ =
         std::make_unique<ThermalCoupling>(scene_.at("thermal"), mesh_, slave_faces_global_, lm_,
                                           *contact_, opt_.serial ? MPI_COMM_SELF : MPI_COMM_WORLD);
@@ -951,6 +971,31 @@ void Simulation::scene_warnings() {
     for (const auto& w :
          spin_start_warnings(scene_.at("rigid_bodies"), scene_.at("initial_velocity")))
       warn(w);
+  if (thermal_ && scene_.at("thermal").at("coupling_interval").get<double>() > 0.5 * t_end)
+    warn(fmt::format(
+        "scene.thermal.coupling_interval = {:.4g} s is more than half of time.end = {:.4g} s: "
+        "the friction sees at most one temperature update",
+        scene_.at("thermal").at("coupling_interval").get<double>(), t_end));
+  if (thermal_ && scene_.at("thermal").at("model") == "columns") {
+    // the column resolves the heated layer when the cell at the depth heat diffuses in the
+    // run, d = sqrt(kappa time.end), is thinner than d; otherwise the surface temperature,
+    // reconstructed from the top cells, is not resolved (a first cell of 77 um against
+    // d = 24 um gave 1.5 times the exact rise)
+    const Json& th = scene_.at("thermal");
+    const Json& col = th.at("columns");
+    const double kappa = th.at("conductivity").get<double>() /
+                         (th.at("density").get<double>() * th.at("specific_heat").get<double>());
+    const double d = std::sqrt(kappa * t_end), g = col.at("grading"), D = col.at("depth");
+    const int n = col.at("cells");
+    double dz = g == 1.0 ? D / n : D * (g - 1) / (std::pow(g, n) - 1), top = 0;
+    for (int j = 0; j + 1 < n && top + dz < d; ++j) top += dz, dz *= g;
+    if (dz > d)
+      warn(fmt::format(
+          "scene.thermal.columns: the cell at the depth heat diffuses in the run, sqrt(kappa "
+          "time.end) = {:.3g} m, is {:.3g} m thick: the column does not resolve the heated "
+          "layer and the surface temperature is not accurate (more cells or a larger grading)",
+          d, dz));
+  }
   if (body_size_ > 10.0)
     warn(
         fmt::format("scene.mesh: the body is {:.4g} m across; grip's lengths are in metres "
@@ -1001,8 +1046,8 @@ void Simulation::clamp_warnings() {
                     tables, res_.table_clamps));
   if (res_.wlf_clamps > 0)
     warn(
-        fmt::format("{}: {:.0f} contact-node evaluations had T - T_ref at or below the WLF pole "
-                    "and were clamped to 1 % of C2 above it",
+        fmt::format("{}: {:.0f} contact-node evaluations had T - T_ref below -0.99 C2 (within "
+                    "1 % of C2 of the WLF pole, or past it) and were clamped to -0.99 C2",
                     wlf, res_.wlf_clamps));
 }
 

@@ -205,7 +205,8 @@ void ThermalCoupling::sync(double t, const ContactPair& contact, double* T_node)
   totals_.dissipation += v[0];
   // coupling lag: relative change of the total frictional power from one interval to the next
   const double P = v[0] / dt;
-  if (syncs_ > 1 && std::max(P, P_last_) > 0) {
+  // (from the interval after the first with power: the start of sliding is not a lag)
+  if (syncs_ > 1 && P_last_ > 0) {
     const double lag = std::abs(P - P_last_) / std::max(P, P_last_);
     max_lag_ = std::max(max_lag_, lag);
     sum_lag_ += lag;
@@ -295,8 +296,8 @@ Json ThermalCoupling::stats() const {
               {"heat_to_road_J", T.heat_to_road},
               {"losses_J", T.losses},
               {"closure_error", closure},
-              {"coupling_lag", n_lag_ > 0 ? sum_lag_ / n_lag_ : 0.0},
-              {"coupling_lag_max", max_lag_}};
+              {"coupling_lag", n_lag_ > 0 ? Json(sum_lag_ / n_lag_) : Json()},
+              {"coupling_lag_max", n_lag_ > 0 ? Json(max_lag_) : Json()}};
 }
 
 }  // namespace grip

@@ -57,8 +57,8 @@ std::string Watchdogs::penetration(double worst, long long node, int step, doubl
 std::string Watchdogs::clamps(double wlf, double table, int step, double t) const {
   if (wlf > wlf_clamps_)
     return fmt::format(
-        "{:.0f} contact nodes had T - T_ref at or below the WLF pole -C2 in one "
-        "step, above scene.watchdog.wlf_clamps = {:.0f}, at step {}, t = {:.6g} s",
+        "{:.0f} contact nodes had T - T_ref within 1 % of C2 of the WLF pole -C2 (or below it) "
+        "in one step, above scene.watchdog.wlf_clamps = {:.0f}, at step {}, t = {:.6g} s",
         wlf, wlf_clamps_, step, t);
   if (table > table_clamps_)
     return fmt::format(

@@ -160,6 +160,19 @@ std::vector<std::string> ignored_keys(const Json& s) {
       if (t.contains("partition"))
         check_choice(t.at("partition"), "scene.thermal.partition", "type", "effusivity", {},
                      {{"effusivity", {"road_effusivity"}}, {"fixed", {"beta"}}}, out);
+      // a temperature seen only through its transfer coefficient, which is 0 unless given
+      auto zero = [&](const char* key) {
+        return !t.contains(key) || (t.at(key).is_number() && t.at(key).get<double>() == 0.0);
+      };
+      if (t.contains("road_temperature") && zero("road_conductance"))
+        out.push_back(
+            "scene.thermal.road_temperature: ignored with scene.thermal.road_conductance = 0 "
+            "(the road's temperature enters as road_conductance (T_road - T_s) at nodes in "
+            "contact)");
+      if (t.contains("air_temperature") && zero("convection"))
+        out.push_back(
+            "scene.thermal.air_temperature: ignored with scene.thermal.convection = 0 (the air's "
+            "temperature enters as convection (T_air - T_s) at nodes out of contact)");
     }
   }
   return out;

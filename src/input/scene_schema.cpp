@@ -645,7 +645,8 @@ SchemaNode build() {
             .units("K"));
   w.add("wlf_clamps",
         int_node("Stop when more than this many contact-node evaluations in one step had "
-                 "T - T_ref at or below the WLF pole -C2 (clamped to 1 % of C2 above it); the "
+                 "T - T_ref below -0.99 C2, within 1 % of C2 of the WLF pole -C2 or past it (clamped "
+                 "to -0.99 C2); the "
                  "default only counts them.",
                  1000000000)
             .range(0, 1e15));

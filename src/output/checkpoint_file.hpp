@@ -15,7 +15,7 @@ namespace grip {
 
 class CheckpointFile {
  public:
-  static constexpr int kFormat = 5;
+  static constexpr int kFormat = 6;
 
   void put(const std::string& name, std::vector<double> values) { data_[name] = std::move(values); }
   void put_text(const std::string& name, const std::string& value) { text_[name] = value; }

@@ -74,9 +74,13 @@ std::vector<OutputEntry> build() {
        "Largest surface temperature over the slave surfaces; thermal.initial_temperature "
        "without the thermal model.");
   base("heat_into_body", "J",
-       "Heat stored in the rubber by the thermal model since t = 0 (0 without it).");
+       "Heat stored in the rubber by the thermal model since t = 0 (0 without it), as of the "
+       "last thermal sync (every thermal.coupling_interval): between syncs it lags "
+       "frictional_dissipation, and dissipation = heat_into_body + heat_to_road + heat_losses "
+       "holds at the sync times and in summary.json.");
   base("heat_to_road", "J",
-       "Frictional heat given to the road since t = 0 (0 without the thermal model).");
+       "Frictional heat given to the road since t = 0 (0 without the thermal model), as of the "
+       "last thermal sync.");
   base("hourglass_energy", "J", "Energy of the hourglass control (reduced elements).");
   base("strain_energy", "J",
        "Elastic strain energy of all elements at t(n); viscoelastic materials: the long-term "
@@ -115,7 +119,8 @@ std::vector<OutputEntry> build() {
   add(kH, "spin_rate_<body>", "rad/s", "Spin rate of the rigid body about its axis at t(n).");
   add(kH, "spin_angle_<body>", "rad", "Spin angle of the rigid body about its axis since t = 0.");
   add(kH, "heat_losses", "J",
-      "Heat lost by convection to air and conduction to the bulk since t = 0 (thermal scenes).");
+      "Heat lost by convection to air and conduction to the bulk since t = 0 (thermal scenes), "
+      "as of the last thermal sync.");
   // ---- fields.h5 / fields.xdmf, per node
   add(kN, "displacement", "m", "u(n), 3 components.");
   add(kN, "velocity", "m/s",
@@ -215,7 +220,9 @@ std::vector<OutputEntry> build() {
       "CVODE's estimated local error of its last step, in the weighted RMS norm of its tolerances "
       "(thermal.cvode rtol, atol): below 1, the step met them (thermal).");
   add(kS, "indicators.coupling_lag", "1",
-      "Mean relative change of the frictional power between coupling intervals (thermal).");
+      "Mean relative change |P_k - P_(k-1)| / max(P_k, P_(k-1)) of the total frictional power "
+      "P_k of coupling interval k, over the intervals that follow one with power (thermal; "
+      "null when no two such intervals exist, e.g. a coupling_interval as long as the run).");
   add(kS, "indicators.coupling_lag_max", "1", "Its largest value (thermal).");
   add(kS, "indicators.thermal_closure_error", "1",
       "(dissipation - stored heat - heat to road - losses) / dissipation (thermal).");
@@ -231,7 +238,8 @@ std::vector<OutputEntry> build() {
       "probe at a point the point, the nearest node and its distance (at, node, distance, m).");
   add(kS, "warnings", "", "The warning lines of the run (also on stderr and in grip.log).");
   add(kS, "clamped_lookups.wlf", "1",
-      "Contact-node friction evaluations with T at or below the WLF pole (clamped).");
+      "Contact-node friction evaluations with T - T_ref below -0.99 C2 (within 1 % of C2 of "
+      "the WLF pole or past it), clamped to -0.99 C2.");
   add(kS, "clamped_lookups.table", "1",
       "Contact-node friction lookups outside the friction table (clamped to its edges).");
   add(kS, "final.<column>", "", "The last history row, column by column (units as history.csv).");

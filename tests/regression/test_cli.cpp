@@ -451,6 +451,47 @@ TEST(Cli, EnergyWatchdogExits3) {
   EXPECT_EQ(read_json(dir / "out" / "summary.json").at("status"), "numerical_failure");
 }
 
+// The thermal model's inputs that cannot work are input errors, those that run but miss what
+// the user asked for warn: the heated strip (4 x 4 x 1, 20 ms, kappa = 1.2e-7 m^2/s, so heat
+// diffuses d = sqrt(kappa 0.02 s) = 49 um deep in the run)
+TEST(Cli, ThermalInputsThatCannotWork) {
+  const auto dir = test_dir("thermal_inputs");
+  const std::string strip =
+      "check '" + std::string(GRIP_SOURCE_DIR) + "/inputs/studies/scenes/heated_strip.yaml' ";
+  GripRun r = grip(dir, strip);
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;  // 40 cells, grading 1.1
+  // 5 cells of grading 1.2 over 1 mm: the first is 134 um thick, the heated layer 49 um
+  r = grip(dir, strip + "--set 'scene.thermal.columns={cells: 5, depth: 0.001, grading: 1.2}'");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: scene.thermal.columns: the cell at the depth heat diffuses in "
+                       "the run, sqrt(kappa time.end) = 4.89e-05 m, is 0.000134 m thick"),
+            std::string::npos)
+      << r.err;
+  r = grip(dir, strip + "--set scene.thermal.road_temperature=350");
+  EXPECT_NE(r.err.find("warning: scene.thermal.road_temperature: ignored with "
+                       "scene.thermal.road_conductance = 0"),
+            std::string::npos)
+      << r.err;
+  r = grip(dir, strip + "--set scene.thermal.coupling_interval=0.015");
+  EXPECT_NE(r.err.find("warning: scene.thermal.coupling_interval = 0.015 s is more than half of "
+                       "time.end"),
+            std::string::npos)
+      << r.err;
+  r = grip(dir, strip + "--set scene.thermal.initial_temperature=1500");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err,
+            "input error: scene.thermal.initial_temperature: 1500 K is not below "
+            "scene.watchdog.max_temperature = 1000 K (the run would stop at its first sync)\n");
+  r = grip(dir, strip + "--set 'scene.thermal.columns={cells: 30, grading: 10}'");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err.rfind("input error: scene.thermal.columns: grading^(cells - 1) = 1e+29 is above "
+                        "1e12",
+                        0),
+            0u)
+      << r.err;
+}
+
 TEST(Cli, MaxStepsExits3) {
   const auto dir = test_dir("run_max_steps");
   const GripRun r = grip(dir, "run '" + kExample + "' --output out --set scene.time.max_steps=10");

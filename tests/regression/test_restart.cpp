@@ -92,6 +92,60 @@ TEST(Restart, ThermalSceneContinuesBitForBit) {
   restart_matches("/inputs/studies/scenes/heated_strip.yaml", kDir / "thermal_columns", "columns");
 }
 
+// The checkpoint's temperatures and heat totals hold for its thermal material, partition and
+// columns: a restart that changes one is refused naming the key (it mixed old and new values:
+// closure error 0.13 with beta 0.2 -> 0.8); the road, the air, the coupling interval and the
+// solver may change, and the heat balance still closes.
+TEST(Restart, ThermalBranchKeepsTheHeatBalance) {
+  const fs::path dir = kDir / "thermal_branch";
+  fs::remove_all(dir);
+  grip::Json sc = scene("/inputs/studies/scenes/heated_strip.yaml");
+  grip::RunOptions full;
+  full.output_dir = (dir / "full").string();
+  grip::run_scene(sc, full);
+  auto restarted = [&](const std::string& section, const std::string& key, const grip::Json& v,
+                       std::string* error) {
+    grip::Json s = sc;
+    (section.empty() ? s["thermal"] : s["thermal"][section])[key] = v;
+    s["time"]["end"] = 1.5 * sc["time"]["end"].get<double>();
+    grip::RunOptions re;
+    re.output_dir = (dir / ("re_" + key)).string();
+    re.restart_dir = (dir / "full").string();
+    try {
+      return grip::run_scene(grip::resolve_scene(s), re);
+    } catch (const grip::InputError& e) {
+      *error = e.what();
+    }
+    return grip::RunResult();
+  };
+  std::string e;
+  restarted("", "density", 2200.0, &e);
+  EXPECT_NE(e.find("the checkpoint is of another scene: thermal.density 1100.0 (this scene: "
+                   "2200.0); the checkpoint's temperatures"),
+            std::string::npos)
+      << e;
+  e.clear();
+  restarted("", "initial_temperature", 320.0, &e);
+  EXPECT_NE(e.find("thermal.initial_temperature"), std::string::npos) << e;
+  e.clear();
+  restarted("columns", "cells", 10, &e);
+  EXPECT_NE(e.find("thermal.columns.cells 40 (this scene: 10)"), std::string::npos) << e;
+  // allowed: a hotter road seen through a conductance, a longer coupling interval
+  e.clear();
+  grip::Json road = sc;
+  road["thermal"]["road_temperature"] = 330.0;
+  road["thermal"]["road_conductance"] = 1.0e4;
+  road["thermal"]["coupling_interval"] = 2.0 * sc["thermal"]["coupling_interval"].get<double>();
+  road["time"]["end"] = 1.5 * sc["time"]["end"].get<double>();
+  grip::RunOptions re;
+  re.output_dir = (dir / "re_road").string();
+  re.restart_dir = (dir / "full").string();
+  const grip::RunResult r = grip::run_scene(grip::resolve_scene(road), re);
+  // the closure (dissipation - stored - to road - losses) / dissipation of the whole run, as
+  // an uninterrupted run closes it: to round-off of the energy sums
+  EXPECT_LT(std::abs(r.thermal.at("closure_error").get<double>()), 1e-9) << r.thermal.dump();
+}
+
 TEST(Restart, ContinuesBitForBit) {
   fs::remove_all(kDir / "full");
   fs::remove_all(kDir / "from");

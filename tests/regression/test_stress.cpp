@@ -102,7 +102,7 @@ TEST(Watchdogs, WlfPoleClamps) {
   s["watchdog"]["wlf_clamps"] = 0;
   const std::string m = failure(s);
   std::printf("%s\n", m.c_str());
-  EXPECT_NE(m.find("at or below the WLF pole"), std::string::npos) << m;
+  EXPECT_NE(m.find("within 1 % of C2 of the WLF pole -C2"), std::string::npos) << m;
   EXPECT_NE(m.find("scene.watchdog.wlf_clamps = 0"), std::string::npos) << m;
 }
 
@@ -146,7 +146,7 @@ TEST(Watchdogs, TimeStepCollapse) {
   EXPECT_NE(mc.find(" has the smallest step ("), std::string::npos) << mc;
 
   s["watchdog"]["min_dt_ratio"] = 0.0;
-  s["time"]["max_steps"] = 6000;  // past the step where the watchdog stopped (about 4000)
+  s["time"]["max_steps"] = 6000;       // past the step where the watchdog stopped (about 4000)
   const std::string off = failure(s);  // max_steps stops with a NumericalFailure too
   std::printf("%s\n", off.c_str());
   EXPECT_EQ(off.find("the stable time step fell"), std::string::npos) << off;
