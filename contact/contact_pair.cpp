@@ -340,17 +340,21 @@ void ContactPair::set_window(double start, double end) {
   for (int s = 0; s < num_slave(); ++s) win_[kWin * size_t(s) + 4] = -1.0;
 }
 
-void ContactPair::accumulate(double t, double dt) {
+void ContactPair::accumulate(double t, double dt_prev, double dt) {
   if (win_.empty() || t < win_start_ * (1 - 1e-12)) return;
   const bool inside = t < win_end_ * (1 - 1e-12);
+  // the dissipation up to t(n) belongs to the window while the step that ended at t(n) began
+  // in it: the step across the window's end and a window that ends with the run count whole
+  const bool energy = inside || t - dt_prev < win_end_ * (1 - 1e-12);
   const double w = inside ? std::min(dt, win_end_ - t) : 0.0;
   const std::vector<double>& p = prm_.pcam ? p_pcam_ : p_nodal_;
   for (int s = 0; s < num_slave(); ++s) {
     double* a = &win_[kWin * size_t(s)];
     if (a[4] < 0) a[4] = energy_[s], a[6] = rf_energy_[s];  // the window's first step
-    if (!inside) continue;
+    if (!energy) continue;
     a[5] = energy_[s] - a[4];
     a[7] = rf_energy_[s] - a[6];
+    if (!inside) continue;
     const double* vm = &vm_[3 * size_t(s)];
     a[0] += w * p[s];
     a[1] += w * slip_rate_[s];

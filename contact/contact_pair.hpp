@@ -124,8 +124,10 @@ class ContactPair {
   /// the window's sums back to "not started" (a restart whose window starts after its
   /// checkpoint)
   void reset_window() { set_window(win_start_, win_end_); }
-  /// one step at t(n) of length dt (called after apply() at t(n))
-  void accumulate(double t, double dt);
+  /// one step at t(n) of length dt (called after apply() at t(n), at the last t(n) of the run
+  /// with dt = 0); dt_prev, the step that ended at t(n): its dissipation counts when it began
+  /// inside the window (the step that crosses the window's end, and the run's last step)
+  void accumulate(double t, double dt_prev, double dt);
   /// window means at slave node s (0 before the window or without one): time mean of the
   /// contact pressure (Pa) and slip rate (m/s) over the part of the window run so far, and the
   /// frictional energy per unit road-facing area per metre of the road's travel (J/m^2/m), the

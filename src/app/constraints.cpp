@@ -192,6 +192,68 @@ void RigidPlate::load(const std::vector<double>& buf, size_t& pos) {
 
 // ---- builder -------------------------------------------------------------------------------
 
+void check_node_overlaps(const Json& constraints, const Json& bodies, const Mesh& mesh) {
+  const size_t N = mesh.x0.size() / 3;
+  auto set_of = [&](const Json& entry) -> const std::vector<int>* {
+    auto it = mesh.node_sets.find(entry.at("nodes").get<std::string>());
+    return it == mesh.node_sets.end() ? nullptr : &it->second;  // unknown: node_set() says so
+  };
+  std::vector<std::string> plate_of(N);
+  for (const auto& [name, c] : constraints.items())
+    if (c.at("type") == "rigid_plate")
+      if (const auto* nodes = set_of(c))
+        for (int g : *nodes) {
+          if (!plate_of[g].empty())
+            throw InputError(
+                fmt::format("scene.constraints.{}.nodes: node {} is also on the rigid "
+                            "plate '{}' (a node belongs to one plate)",
+                            name, g, plate_of[g]));
+          plate_of[g] = name;
+        }
+  std::vector<std::pair<std::string, Json>> entries;
+  for (const auto& [name, c] : constraints.items()) entries.emplace_back(name, c);
+  for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
+    const Json& c = it->second;
+    if (c.at("type") == "rigid_plate" || !c.contains("component")) continue;
+    const auto* nodes = set_of(c);
+    if (!nodes) continue;
+    const int mask = component_mask(c.at("component"));
+    const double value = c.at("value");
+    for (int g : *nodes) {
+      if (plate_of[g].empty()) continue;
+      bool consistent = value == 0.0;
+      for (int d = 0; d < 3; ++d)
+        if (mask & (1 << d)) {
+          bool fixed = false;
+          for (const auto& comp : constraints.at(plate_of[g]).at("fixed"))
+            fixed |= component_index(comp) == d;
+          consistent &= fixed;
+        }
+      if (!consistent)
+        throw InputError(
+            fmt::format("scene.constraints.{}.nodes: node {} is on the rigid plate '{}' (a "
+                        "plate's nodes move with the plate; only a zero motion of a component "
+                        "the plate holds fixed may overlap it)",
+                        it->first, g, plate_of[g]));
+    }
+  }
+  if (bodies.empty()) return;
+  std::vector<std::string> held(N);
+  for (const auto& [name, c] : constraints.items())
+    if (const auto* nodes = set_of(c))
+      for (int g : *nodes) held[g] = "scene.constraints." + name;
+  for (const auto& [name, b] : bodies.items())
+    if (const auto* nodes = set_of(b))
+      for (int g : *nodes) {
+        const std::string path = "scene.rigid_bodies." + name;
+        if (!held[g].empty())
+          throw InputError(fmt::format(
+              "{}.nodes: node {} is also held by {} (a body's nodes move with the body only)", path,
+              g, held[g]));
+        held[g] = path;
+      }
+}
+
 std::vector<std::unique_ptr<Constraint>> build_constraints(const Json& constraints,
                                                            const Mesh& mesh, const LocalMesh& lm) {
   auto owned_only = [&](const std::vector<int>& nodes) {

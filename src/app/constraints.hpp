@@ -63,6 +63,12 @@ class RigidPlate : public Constraint {
 /// the file's order). Each node component has at most one prescribed motion: where entries
 /// overlap, the later entry in the file takes the component. A rigid plate's nodes may not be
 /// constrained by another entry, except by a zero motion of a component the plate holds fixed.
+/// The nodes that two entries claim in ways that cannot both hold (a node on two rigid plates,
+/// a prescribed motion of a plate's node other than a zero motion of a component the plate
+/// holds fixed, a rigid body's node held by a constraint): InputError naming the entry and the
+/// node. Checked on the global mesh, so that every rank finds the same error.
+void check_node_overlaps(const Json& constraints, const Json& bodies, const Mesh& mesh);
+
 std::vector<std::unique_ptr<Constraint>> build_constraints(const Json& constraints,
                                                            const Mesh& mesh, const LocalMesh& lm);
 

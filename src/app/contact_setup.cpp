@@ -65,6 +65,9 @@ ContactSetup build_contact(const Json& scene, const Json& c, const std::string& 
   std::vector<std::array<int, 4>> faces;
   std::vector<int> elems;
   std::map<std::array<int, 4>, int> seen, seen_global;
+  if (c.at("slave").empty())
+    throw InputError(fmt::format(
+        "{}.slave: must name at least one surface of the mesh (e.g. [bottom]); got []", cpath));
   for (const auto& name_j : c.at("slave")) {
     const std::string name = name_j;
     std::vector<std::string> parts = {name};

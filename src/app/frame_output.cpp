@@ -88,6 +88,8 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
   if (contact && want_contact) {
     cf.assign(kC * size_t(n), 0.0);
     std::vector<double> best(n, -1.0);  // the largest normal force of the node so far
+    // a node in several pairs: its energy, and the energy-weighted road-facing area, over all
+    std::vector<double> rf_energy(src.contacts.size() > 1 ? n : 0, 0.0);
     for (ContactPair* cp : src.contacts) {
       cp->compute_other_area(lm.x0.data(), src.nf.u.data(),
                              [&ex](double* a, int nc) { ex.sum_to_owned(a, nc); });
@@ -112,8 +114,19 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
           c[11] = cp->window_slip_rate(s);
         }
         c[8] = energy;
+        if (!rf_energy.empty()) rf_energy[i] += cp->road_facing_area(s) * cp->dissipated()[s];
         // a node in several pairs: its window energy per metre over all of them
         c[12] += cp->window_energy_per_metre(s);
+      }
+    }
+    // several pairs: road_facing_area the energy-weighted mean of the pairs' (as one pair's is
+    // over its steps), the density the node's energy over it: density x area sums to the
+    // dissipation over the nodes, as with one pair
+    for (size_t i = 0; i < rf_energy.size(); ++i) {
+      double* c = &cf[kC * i];
+      if (c[8] > 0 && rf_energy[i] > 0) {
+        c[9] = rf_energy[i] / c[8];
+        c[7] = c[8] / c[9];
       }
     }
     CF = ex.gather_nodes(cf.data(), kC, bc);
@@ -121,7 +134,7 @@ void write_frame(FieldsWriter* writer, double t, const FrameSources& src) {
   // surface temperature: T_node_ of the owned nodes (thermal.initial_temperature off the surface)
   std::vector<double> bt;
   const bool want_T = sel.has("surface_temperature");
-  const double* TN = src.T_node && want_T ? ex.gather_nodes(src.T_node, 1, bt) : nullptr;
+  const double* TN = src.temperature && want_T ? ex.gather_nodes(src.T_node, 1, bt) : nullptr;
   if (ex.rank() == 0) {
     const int N = lm.global_nodes;
     std::vector<double> temp(want_T ? N : 0, src.T0);

@@ -37,6 +37,8 @@ struct FrameSources {
   double T0;
   /// the fields the frame carries (scene.output.fields); null: all of frame_field_names()
   const FieldSelection* fields = nullptr;
+  /// the thermal model runs (the same on every rank: T_node is null on a rank without nodes)
+  bool temperature = false;
 };
 
 /// Collective: every rank calls it; rank 0 writes with `writer` (null on the other ranks).

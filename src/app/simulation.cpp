@@ -278,6 +278,7 @@ void Simulation::assemble() {
                                                : std::array<double, 3>{0.0, 0.0, 0.0};
   apply_initial_velocity(scene_.at("initial_velocity"), lm_, nf_.v.data(), axis_point);
   T0_ = scene_.at("thermal").at("initial_temperature");
+  check_node_overlaps(scene_.at("constraints"), scene_.at("rigid_bodies"), mesh_);
   constraints_ = build_constraints(scene_.at("constraints"), mesh_, lm_);
   for (auto& b :
        build_rigid_bodies(scene_.at("rigid_bodies"), scene_.at("constraints"), mesh_, lm_))
@@ -472,9 +473,12 @@ void Simulation::compute_forces(bool energies) {
 }
 
 // The stable step of the elements (and of the penalty springs), over all ranks.
-double Simulation::stable_step() {
-  double dts[1] = {std::min(elem_.dt_min, dt_membrane_)};
-  ex_->min(dts, 1);
+double Simulation::stable_step(double* inverted) {
+  // with it, in the same reduction: the lowest global id of an inverted element (1e300: none),
+  // so that every rank stops at an inversion that one rank found
+  double dts[2] = {std::min(elem_.dt_min, dt_membrane_), *inverted};
+  ex_->min(dts, 2);
+  *inverted = dts[1];
   // each pair's penalty springs on top of the step so far (conservative for a node in two)
   for (const auto& p : pairs_) {
     dts[0] = p.pair->stable_step(dts[0]);
@@ -1148,10 +1152,16 @@ RunResult Simulation::run() {
     // forces at t(n)
     compute_forces(hist);
     if (thermal_ && (final || ls_.t >= ls_.next_sync - 1e-9 * thermal_->interval())) thermal_sync();
-    if (elem_.inverted >= 0)
-      fail(watch_.inversion(lm_.elem_gid[elem_.inverted], elem_.inverted_J, ls_.step, ls_.t));
-    // the step dt(n+1/2)
-    const double dt_stable = stable_step();
+    // the step dt(n+1/2), and an inverted element of any rank
+    double inverted = elem_.inverted >= 0 ? double(lm_.elem_gid[elem_.inverted]) : 1e300;
+    const double dt_stable = stable_step(&inverted);
+    if (inverted < 1e300) {
+      double J = elem_.inverted >= 0 && double(lm_.elem_gid[elem_.inverted]) == inverted
+                     ? elem_.inverted_J
+                     : 1e300;
+      ex_->min(&J, 1);
+      fail(watch_.inversion(static_cast<long long>(inverted), J, ls_.step, ls_.t));
+    }
     // a collapsing stable step (the first step's dt_initial / safety is its stable step)
     if (dt_fixed <= 0 && ls_.step > 0 &&
         watch_.time_step_collapsed(dt_stable, res_.dt_initial / safety))
@@ -1178,9 +1188,10 @@ RunResult Simulation::run() {
     st.dt_prev = ls_.dt_prev;
     st.dt_next = final ? ls_.dt_prev : dt;
     st.dt_avg = 0.5 * (st.dt_prev + st.dt_next);
-    // the contact state of t(n) into the averaging window, for the step to t(n+1)
-    if (contact_ && contact_->has_window() && !final)
-      for (auto& p : pairs_) p.pair->accumulate(ls_.t, st.dt_next);
+    // the contact state of t(n) into the averaging window, for the step to t(n+1) (none after
+    // the last: only the dissipation of the step that ended at it)
+    if (contact_ && contact_->has_window())
+      for (auto& p : pairs_) p.pair->accumulate(ls_.t, ls_.dt_prev, final ? 0.0 : st.dt_next);
     // velocities v(n+1/2)
     t_update_.start();
     PowerPair external, viscous;
@@ -1226,9 +1237,10 @@ RunResult Simulation::run() {
     if (frame) {
       t_output_.start();
       if (opt_.write_files)
-        write_frame(fields_.get(), ls_.t,
-                    {*block_, nf_, lm_, *ex_, contact_pointers(),
-                     thermal_ ? T_node_.data() : nullptr, T0_, &field_selection_});
+        write_frame(
+            fields_.get(), ls_.t,
+            {*block_, nf_, lm_, *ex_, contact_pointers(), thermal_ ? T_node_.data() : nullptr, T0_,
+             &field_selection_, thermal_ != nullptr});
       t_output_.stop();
       while (ls_.next_field <= ls_.t + 1e-9 * f_int) ls_.next_field += f_int;
     }

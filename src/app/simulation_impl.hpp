@@ -94,7 +94,7 @@ class Simulation {
   void open_outputs(double t_ckpt);
   // the step
   void compute_forces(bool energies);
-  double stable_step();
+  double stable_step(double* inverted);
   /// global id of the element with the smallest stable step, and that step (collective)
   long long smallest_step_element(double* best);
   /// that element with its centre and J, for the time-step watchdog (collective)

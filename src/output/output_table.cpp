@@ -45,7 +45,9 @@ std::vector<OutputEntry> build() {
        "Energy dissipated since t = 0 by bulk viscosity, mass-proportional damping, normal "
        "contact damping and the viscoelastic materials (viscoelastic_dissipation).");
   base("contact_energy", "J",
-       "Energy stored in the contact penalty springs and the elastic-stick springs, all pairs.");
+       "Energy stored in the contact penalty springs and the elastic-stick springs, all pairs; "
+       "the stick springs' account keeps what slip did not dissipate, which can be negative and "
+       "stays after lift-off (docs/theory.md, frictional energy of a node).");
   base("energy_error", "1",
        "|E(t) - E(0)| / max(kinetic_energy, internal_energy, |external_work|), E = "
        "kinetic_energy + internal_energy + contact_energy + viscous_dissipation + "
@@ -147,7 +149,9 @@ std::vector<OutputEntry> build() {
       "an edge node is not diluted by side faces.");
   add(kN, "road_facing_area", "m^2",
       "The node's share of the slave faces' areas projected onto the master's plane (faces "
-      "facing the road).");
+      "facing the road), weighted by its frictional energy over the run; a node in several "
+      "contact pairs: the energy-weighted mean of its pairs' (frictional_energy_density x "
+      "road_facing_area is frictional_energy).");
   add(kN, "mean_contact_pressure", "Pa",
       "Time mean over output.average_window (the part run so far) of the contact pressure of "
       "the area that feeds mu, zero out of contact included; 0 without a window.");
@@ -157,8 +161,10 @@ std::vector<OutputEntry> build() {
       "Frictional energy dissipated at the node in output.average_window per unit of its "
       "road-facing area (the dissipation-weighted mean over the window, so the map is fixed "
       "once the window closes), per metre of the road's travel under it (the wear input; times "
-      "road_facing_area and the travel, the nodes sum to the window's frictional "
-      "dissipation); 0 without a window.");
+      "the window's road-facing area and the travel, the nodes sum to the window's frictional "
+      "dissipation, the step that crosses the window's end included; road_facing_area is the "
+      "whole run's, which differs where the faces turn: 2.3 % in the sum on a block on a road "
+      "tilted 15 deg); 0 without a window.");
   // ---- per element
   add(kE, "stress", "Pa",
       "Cauchy stress, 9 components (row-major xx xy xz yx ...), the volume-weighted mean over "
