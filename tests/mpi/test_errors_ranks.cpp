@@ -44,8 +44,7 @@ TEST(ErrorsRanks, InversionOnOneRankStopsEveryRank) {
   s["element"] = {{"formulation", "full"}};
   s["constraints"] = {
       {"hold", {{"nodes", "xmin"}, {"type", "displacement"}, {"component", "all"}}},
-      {"push",
-       {{"nodes", "xmax"}, {"type", "velocity"}, {"component", "x"}, {"value", -1000.0}}}};
+      {"push", {{"nodes", "xmax"}, {"type", "velocity"}, {"component", "x"}, {"value", -1000.0}}}};
   s["watchdog"] = {{"min_dt_ratio", 0.0}, {"energy_error", 1.0e6}};
   const std::string m = error_of<grip::NumericalFailure>(s, "invert");
   EXPECT_EQ(m.rfind("element 1 inverted (J = -7.94) at step 1", 0), 0u) << m;
@@ -101,9 +100,7 @@ TEST(ErrorsRanks, ThermalSceneWithARankWithoutNodes) {
           {"amplitude", {{"type", "smooth_step"}, {"start", 0.001}, {"end", 0.0015}}}}}}},
       {"contact", {{"slave", {"bottom"}}, {"master", "road"}, {"friction", {{"mu0", 0.6}}}}},
       {"thermal",
-       {{"enabled", true},
-        {"coupling_interval", 1.0e-4},
-        {"cvode", {{"linear_solver", "spgmr"}}}}},
+       {{"enabled", true}, {"coupling_interval", 1.0e-4}, {"cvode", {{"linear_solver", "spgmr"}}}}},
       {"time", {{"end", 0.003}}},
       {"output", {{"history_interval", 5.0e-5}, {"field_interval", 1.0e-3}}}};
   const grip::Json scene = grip::resolve_scene(s);

@@ -362,6 +362,34 @@ grip::Json window_scene(double start, double end) {
 // not known; before, the old window's sums were carried into the new one, 2 times off on a
 // tire). And the energy map is fixed once its window closes (its road-facing area is the
 // window's own, not the whole run's, which keeps changing).
+// A window that ends with the run holds the dissipation of its last step too: on the flat
+// road at 1 m/s from 2.5 ms, with the window from then on (so that its road-facing area is the
+// run's: nothing slid before), frictional_energy_per_metre x road_facing_area x travel sums to
+// the window's dissipation (the frictional_dissipation column from its first step to the last)
+// to 1.2e-4 (measured -7.5e-5: the stick springs' loading before the road moves gives the run's
+// road-facing area a small share of the window's); the run's last step left out, it was
+// -2.1e-4.
+TEST(Restart, WindowEndingWithTheRunHasItsLastStep) {
+  const fs::path dir = kDir / "window_end";
+  fs::remove_all(dir);
+  grip::RunOptions o;
+  o.output_dir = (dir / "a").string();
+  const grip::RunResult r = grip::run_scene(window_scene(0.0025, 0.006), o);
+  const auto f = grip_test::read_frames((dir / "a" / "fields.h5").string(),
+                                        {"frictional_energy_per_metre", "road_facing_area"});
+  const int ct = r.column("time"), cd = r.column("frictional_dissipation");
+  size_t first = 0;
+  while (r.history[first][ct] < 0.0025 * (1 - 1e-12)) ++first;
+  const double t0 = r.history[first][ct], E = r.history.back()[cd] - r.history[first][cd];
+  const double travel = 1.0 * (0.006 - t0);
+  double sum = 0;
+  for (size_t i = 0; i < f.fields[0].back().size(); ++i)
+    sum += f.fields[0].back()[i] * f.fields[1].back()[i] * travel;
+  ASSERT_GT(E, 0.0);
+  std::printf("window to the run's end: sum / dissipation - 1 = %.3e\n", sum / E - 1);
+  EXPECT_NEAR(sum, E, 1.2e-4 * E);
+}
+
 TEST(Restart, ChangedAveragingWindow) {
   const fs::path dir = kDir / "window";
   fs::remove_all(dir);

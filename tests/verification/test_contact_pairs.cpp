@@ -10,6 +10,7 @@
 
 #include "app/simulation.hpp"
 #include "common/error.hpp"
+#include "tests/support/fields_reader.hpp"
 #include "tests/support/record.hpp"
 
 namespace {
@@ -65,4 +66,41 @@ TEST(ContactPairs, PairErrorsNameThePair) {
   // the resolved scene of the named form resolves to itself
   const grip::Json r = grip::resolve_scene(scene());
   EXPECT_EQ(grip::resolve_scene(r), r);
+}
+
+// A node in two pairs (the bottom xmax edge: on a road sliding in y and against a rubbing wall)
+// shows its frictional energy summed over them, its road-facing area the energy-weighted mean
+// of its pairs' (as one pair's is over its steps), and the density the energy over that area:
+// density x road_facing_area is each node's frictional_energy (1e-12), and over the nodes
+// frictional_dissipation (the density and area of the pair with the larger normal force alone
+// left it 13 % short).
+TEST(ContactPairs, NodeInTwoPairsHasItsWholeEnergyDensity) {
+  grip::Json s = scene();
+  s["constraints"]["top_plate"]["force"] = {30.0, 0, -120.0};
+  s["constraints"]["top_plate"]["fixed"] = {"y"};
+  s["rigid_surfaces"]["road"]["velocity"] = {0, 0.5, 0};
+  s["rigid_surfaces"]["road"]["amplitude"] = {
+      {"type", "smooth_step"}, {"start", 0.002}, {"end", 0.0025}};
+  s["contact"]["road"]["friction"] = {{"mu0", 0.6}, {"k", 0.1}};
+  s["contact"]["wall"]["friction"] = {{"mu0", 0.3}};
+  s["time"]["end"] = 0.005;
+  s["output"]["field_interval"] = 5.0e-4;
+  grip::RunOptions o;
+  o.output_dir = std::string(GRIP_BINARY_DIR) + "/test_tmp/contact_pairs_energy";
+  const grip::RunResult r = grip::run_scene(grip::resolve_scene(s), o);
+  const double D = r.final_value("frictional_dissipation");
+  ASSERT_GT(D, 0.0);
+  const auto f = grip_test::read_frames(
+      o.output_dir + "/fields.h5",
+      {"frictional_energy", "frictional_energy_density", "road_facing_area"});
+  const auto &E = f.fields[0].back(), &rho = f.fields[1].back(), &A = f.fields[2].back();
+  double sum = 0;
+  int both = 0;
+  for (size_t i = 0; i < E.size(); ++i) {
+    EXPECT_NEAR(rho[i] * A[i], E[i], 1e-12 * D) << "node " << i;
+    sum += rho[i] * A[i];
+    both += E[i] > 0 && rho[i] > 0;
+  }
+  EXPECT_NEAR(sum, D, 1e-12 * D);
+  EXPECT_GT(both, 0);
 }
