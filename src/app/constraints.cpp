@@ -129,6 +129,11 @@ void RigidPlate::setup(const NodalFields& nf, NodeExchange& ex) {
   for (int i : nodes_) m += nf.mass[i];
   ex.sum(&m, 1);
   mass_ = m + added_mass_;
+  if (!(mass_ > 0))
+    throw InputError(fmt::format(
+        "scene.constraints.{}.nodes: the plate's nodes have no mass (nodes of no element) and "
+        "scene.constraints.{}.mass is 0: give the plate a mass",
+        name(), name()));
 }
 
 // The body's velocity: M (v(n+1/2) - v(n-1/2)) / dt_avg = sum of its nodes' forces + applied

@@ -4,7 +4,8 @@
 // the half steps plus the viscoelastic (Prony) dissipation as it happened (ALLCD), frictional
 // dissipation (ALLFD) as it happened, and the balance error
 //   E_total = KE + IE + ALLVD + ALLFD + contact - ALLWK,
-//   energy_error = |E_total(t) - E_total(0)| / max(KE, IE, |ALLWK|).
+//   energy_error = |E_total(t) - E_total(0)| / (the largest of KE, IE, |ALLWK|, |contact| so
+//   far in the run: Abaqus' measure, the error against the largest energy the model has held).
 #include <vector>
 
 namespace grip {
@@ -25,18 +26,20 @@ class EnergyLedger {
   /// Balance error at t(n) (the first call sets E_total(0)).
   double error(int step, double KE, double IE, double contact, const AtStep& w);
   /// The balance error of given energies (an interpolated history row), with E_total(0) of
-  /// the run: the same expression as error().
+  /// the run: the same expression as error(), its scale over the interpolated rows so far.
   double error_of(double KE, double IE, double external_work, double frictional, double viscous,
-                  double contact) const;
+                  double contact);
   double frictional() const { return FD_; }
   /// the viscoelastic part of the viscous dissipation
   double viscoelastic() const { return VD_; }
-  /// Checkpoint (in this order): W, D, FD, E0, VD (a checkpoint of 4 values: VD = 0).
+  /// Checkpoint (in this order): W, D, FD, E0, VD, the energy scales of error() and error_of().
   void save(std::vector<double>& buf) const;
   void load(const std::vector<double>& b);
 
  private:
   double W_ = 0, D_ = 0, FD_ = 0, E0_ = 0, VD_ = 0;
+  double scale_ = 0;      ///< the largest of KE, IE, |ALLWK|, |contact| at the rows so far
+  double row_scale_ = 0;  ///< the same over the interpolated rows (error_of)
 };
 
 }  // namespace grip

@@ -603,6 +603,14 @@ void Simulation::update_velocities(const StepTimes& st, PowerPair& external, Pow
 // Penetration and friction-clamp watchdogs (cmax: max pressure, penetration over ranks).
 void Simulation::check_contact(const double cmax[2], double wlf_clamps, double table_clamps) {
   res_.max_penetration = std::max(res_.max_penetration, cmax[1]);
+  // a body that starts inside the master, by less than the watchdog stops (an overclosure: the
+  // penalty pushes it out in the first steps, with energy the scene did not mean to give it)
+  if (ls_.step == 0 && cmax[1] > 1e-6 && !watch_.penetration_exceeded(cmax[1]))
+    warn(fmt::format(
+        "scene.contact: slave nodes start inside the master, by up to {:.3g} of their face "
+        "length (an initial overclosure: the penalty springs push the body out in the first "
+        "steps); place the surfaces to touch",
+        cmax[1]));
   if (watch_.penetration_exceeded(cmax[1])) {
     // the node: the lowest global id among the ranks that hold the largest value
     double id = ctot_.max_penetration == cmax[1] && ctot_.max_penetration_node >= 0

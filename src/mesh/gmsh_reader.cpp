@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -406,6 +407,8 @@ void build_surfaces(const std::string& path, const std::map<std::pair<int, int>,
     }
   }
 
+  // the faces of each surface so far: groups of one name merge as a union (a face once)
+  std::map<std::string, std::set<std::pair<int, std::array<int, 4>>>> seen;
   for (const auto& [key, group] : groups) {
     if (key.first != 2 || group.quads.empty()) continue;
     auto nit = names.find(key);
@@ -441,6 +444,7 @@ void build_surfaces(const std::string& path, const std::map<std::pair<int, int>,
         throw InputError(path + ": quad element " + std::to_string(group.quad_tags[q]) +
                          " of physical group '" + name + "' is not a face of any hexahedron");
       }
+      if (!seen[name].insert({found_elem, found_face}).second) continue;
       surface.faces.push_back(found_face);
       surface.elements.push_back(found_elem);
     }

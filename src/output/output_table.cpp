@@ -49,10 +49,10 @@ std::vector<OutputEntry> build() {
        "the stick springs' account keeps what slip did not dissipate, which can be negative and "
        "stays after lift-off (docs/theory.md, frictional energy of a node).");
   base("energy_error", "1",
-       "|E(t) - E(0)| / max(kinetic_energy, internal_energy, |external_work|), E = "
-       "kinetic_energy + internal_energy + contact_energy + viscous_dissipation + "
-       "frictional_dissipation - external_work (the balance of Belytschko, Liu and Moran, "
-       "section 6.2.3).");
+       "|E(t) - E(0)| / S, S the largest of kinetic_energy, internal_energy, |external_work| "
+       "and |contact_energy| over the rows so far, E = kinetic_energy + internal_energy + "
+       "contact_energy + viscous_dissipation + frictional_dissipation - external_work (the "
+       "balance of Belytschko, Liu and Moran, section 6.2.3).");
   base("normal_force", "N",
        "Sum of the nodal normal contact forces, all pairs (0 without contact).");
   base("friction_force_x", "N",

@@ -238,15 +238,16 @@ TEST(ExactTimes, TimesAreMultiplesAndLinearMotionIsInterpolatedExactly) {
   const double h = 1e-4;
   ASSERT_EQ(r.history.size(), 6u);  // 0, 1e-4, ..., 5e-4 = time.end
   const int step = r.column("step");
+  double den = 0;  // the largest energy of the rows so far
   for (size_t k = 0; k < r.history.size(); ++k) {
     EXPECT_EQ(r.history[k][0], double(k) * h) << "row " << k;
     EXPECT_EQ(r.history[k][step], std::floor(r.history[k][step]));
-    // energy_error is that of the row's own (interpolated) energies
+    // energy_error is that of the rows' own (interpolated) energies
     const auto& v = r.history[k];
     const auto& v0 = r.history[0];
     const double E = v[1] + v[2] + v[5] + v[4] + v[6] - v[3];
     const double E0 = v0[1] + v0[2] + v0[5] + v0[4] + v0[6] - v0[3];
-    const double den = std::max({v[1], v[2], std::abs(v[3])});
+    den = std::max({den, v[1], v[2], std::abs(v[3]), std::abs(v[6])});
     EXPECT_NEAR(v[r.column("energy_error")], den > 0 ? std::abs(E - E0) / den : 0.0, 1e-12)
         << "row " << k;
   }
