@@ -63,8 +63,9 @@ void Simulation::write_checkpoint() {
   if (root) {
     ck.put("nodal.u", std::vector<double>(U, U + N3));
     ck.put("nodal.v", std::vector<double>(V, V + N3));
-    ck.put("loop", {ls_.t, double(ls_.step), ls_.dt_prev, ls_.next_hist, ls_.next_field,
-                    ls_.next_sync, ls_.dt_min, ls_.dt_max, ls_.warned_dt ? 1.0 : 0.0});
+    ck.put("loop",
+           {ls_.t, double(ls_.step), ls_.dt_prev, ls_.next_hist, ls_.next_field, ls_.next_sync,
+            ls_.dt_min, ls_.dt_max, ls_.warned_dt ? 1.0 : 0.0, double(ls_.energy_rows_over)});
     std::vector<double> l;
     ledger_.save(l);
     ck.put("ledger", l);
@@ -171,6 +172,7 @@ double Simulation::read_checkpoint() {
     ls_.dt_min = loop.at(6);
     ls_.dt_max = loop.at(7);
     ls_.warned_dt = loop.at(8) != 0;
+    ls_.energy_rows_over = static_cast<int>(loop.at(9));
     ledger_.load(ck.get("ledger"));
     if (exact_ && ck.has("history.exact_times"))
       exact_->load(ck.get("history.exact_times"),

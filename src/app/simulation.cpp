@@ -742,8 +742,15 @@ void Simulation::record_history(const StepTimes& st, const EnergyLedger::AtStep&
   for (const auto& c : constraints_) c->values(*ex_, row);
   if (thermal_) row.push_back(thermal_->totals().losses);
   emit_history(row, w_prev, last);
+  // the balance stops the run when its error stays over the limit for kEnergyRowsOver judged
+  // rows in a row: a blow-up grows and stays; a first contact of a moving master with a body
+  // at rest, where every energy is about the penalty's one-step error, passes in a row or two
   const std::string stop = judged ? watch_.energy(err, ls_.step, kEnergyCheckStart, ls_.t) : "";
-  if (!stop.empty()) fail(stop);
+  ls_.energy_rows_over = stop.empty() ? 0 : ls_.energy_rows_over + 1;
+  if (ls_.energy_rows_over >= kEnergyRowsOver || (last && ls_.energy_rows_over > 0))
+    fail(ls_.energy_rows_over > 1 ? fmt::format("{} (over the limit at the last {} history rows)",
+                                                stop, ls_.energy_rows_over)
+                                  : stop);
 }
 
 // The history row of this step, and the probes' values, into the outputs (see emit_history's

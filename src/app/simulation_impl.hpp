@@ -49,6 +49,9 @@ namespace grip {
 /// steps of a ramp the trapezoidal work has few points and the ratio is large while the
 /// absolute error is tiny (block_compress: 0.28 at step 3 for 1e-13 J, 2e-3 at step 30).
 constexpr int kEnergyCheckStart = 100;
+/// the energy watchdog stops a run whose error is over its limit at this many judged history
+/// rows in a row (or at the last row)
+constexpr int kEnergyRowsOver = 3;
 // and only once the largest of KE, IE and |external work| is above energy_floor_ = 1e-13 sum_e
 // V_e (K + 4/3 G)_e, the strain energy of a strain of about 5e-7: below it the strain energy
 // (a difference of O(1) invariants) and the balance are round-off (a slow ramp of a stiff body
@@ -63,6 +66,8 @@ struct LoopState {
   double next_hist = 0, next_field = 0, next_sync = 0;
   double dt_min = 1e300, dt_max = 0;
   bool warned_dt = false;
+  int energy_rows_over =
+      0;  ///< consecutive judged history rows with the energy error over its limit
 };
 
 class Simulation {

@@ -628,8 +628,10 @@ SchemaNode build() {
       int_node("(grip) Stop with an error after this many steps; 0 = no limit.", 0).range(0, 1e15));
   s.add("time", t);
   SchemaNode w = map_node("(grip) Watchdogs: a run past a limit stops with exit code 3.");
-  w.add("energy_error", real_node("Limit of energy_error (checked from step 100 on, after the "
-                                  "start-up transient of the ratio).",
+  w.add("energy_error", real_node("Limit of energy_error: the run stops when the error is "
+                                  "over it at 3 history rows in a row or at the last (checked "
+                                  "from step 100 on, after the start-up transient of the "
+                                  "ratio).",
                                   0.5)
                             .positive());
   w.add("penetration",
@@ -643,13 +645,14 @@ SchemaNode build() {
                   1000.0)
             .positive()
             .units("K"));
-  w.add("wlf_clamps",
-        int_node("Stop when more than this many contact-node evaluations in one step had "
-                 "T - T_ref below -0.99 C2, within 1 % of C2 of the WLF pole -C2 or past it (clamped "
-                 "to -0.99 C2); the "
-                 "default only counts them.",
-                 1000000000)
-            .range(0, 1e15));
+  w.add(
+      "wlf_clamps",
+      int_node("Stop when more than this many contact-node evaluations in one step had "
+               "T - T_ref below -0.99 C2, within 1 % of C2 of the WLF pole -C2 or past it (clamped "
+               "to -0.99 C2); the "
+               "default only counts them.",
+               1000000000)
+          .range(0, 1e15));
   w.add("table_clamps",
         int_node("Stop when more than this many contact-node evaluations in one step looked up "
                  "the friction table outside its slip rates or temperatures (clamped to its "

@@ -106,6 +106,21 @@ TEST(Watchdogs, WlfPoleClamps) {
   EXPECT_NE(m.find("scene.watchdog.wlf_clamps = 0"), std::string::npos) << m;
 }
 
+// The first contact of a moving road with a block at rest: the balance error's spike at that
+// row (0.61, over the default limit 0.5) passes and the run finishes; the error then falls as
+// the road's work grows (the undamped block bounces, each contact adding its one-step error of
+// about 1e-5 J: measured 0.040 at 1.6 ms, 0.012 at the end).
+TEST(Watchdogs, EnergySpikeAtAFirstContactPasses) {
+  const grip::Json s = grip::resolve_scene(load("road_meets_block"));
+  const grip::RunResult r = grip::run_scene(s, quiet());
+  EXPECT_GT(r.max_energy_error, 0.5);  // the spike is there, and reported
+  const int ct = r.column("time"), ce = r.column("energy_error");
+  size_t mid = 0;
+  while (r.history[mid][ct] < 1.6e-3) ++mid;
+  EXPECT_LT(r.history.back()[ce], 0.5 * r.history[mid][ce]);
+  EXPECT_LT(r.history.back()[ce], 0.05);
+}
+
 TEST(Watchdogs, EnergyBalance) {
   grip::Json s = load("stiff_penalty");
   s["watchdog"]["energy_error"] = 1e-3;  // the stiff penalty's balance error exceeds it
