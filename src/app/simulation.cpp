@@ -241,7 +241,11 @@ Mesh build_mesh(const Json& m, const std::string& scene_dir) {
   if (f.is_relative()) f = std::filesystem::path(scene_dir) / f;
   if (!std::filesystem::is_regular_file(f))
     throw InputError(fmt::format("scene.mesh.file: cannot open mesh file '{}'", f.string()));
-  return read_gmsh(f.string());
+  try {
+    return read_gmsh(f.string());
+  } catch (const InputError& e) {
+    throw InputError(std::string("scene.mesh.file: ") + e.what());  // the key, then the file
+  }
 }
 
 }  // namespace

@@ -499,8 +499,13 @@ Mesh read_gmsh(const std::string& path) {
       if (have_elements) c.fail("expected one $Elements section, got a second one");
       read_elements(c, path, tags, physicals, groups, mesh);
       have_elements = true;
+    } else if (section == "$PartitionedEntities") {
+      // the element blocks then name partition entities, which carry no physical groups
+      throw InputError(path +
+                       ": a partitioned mesh ($PartitionedEntities) is not read; write it "
+                       "without partitions (grip splits the mesh over its ranks itself)");
     } else if (!section.empty() && section[0] == '$' && section.substr(0, 4) != "$End") {
-      c.skip_section(section);  // $Periodic, $NodeData, $PartitionedEntities, ...
+      c.skip_section(section);  // $Periodic, $NodeData, ...
     } else {
       c.fail("expected a section name such as $Nodes, got '" + std::string(section) + "'");
     }

@@ -381,6 +381,19 @@ TEST(GmshReader, Binary) {
   EXPECT_NE(msg.find("only Gmsh .msh 4.1 ASCII is supported"), std::string::npos) << msg;
 }
 
+TEST(GmshReader, PartitionedFileIsSaid) {
+  // gmsh -part N writes $PartitionedEntities and element blocks of partition entities, which
+  // carry no physical groups: refused by name, not read as a mesh without groups
+  const std::string path =
+      write_file("partitioned.msh",
+                 "$MeshFormat\n4.1 0 "
+                 "8\n$EndMeshFormat\n$PartitionedEntities\n2\n0\n$EndPartitionedEntities\n");
+  const std::string msg = read_error(path);
+  EXPECT_NE(msg.find(path + ": a partitioned mesh ($PartitionedEntities) is not read"),
+            std::string::npos)
+      << msg;
+}
+
 TEST(GmshReader, NotAMeshFile) {
   const std::string path = write_file("not_a_mesh.msh", "hello\n");
   EXPECT_NE(read_error(path).find(path + ":1: expected $MeshFormat"), std::string::npos);
