@@ -121,9 +121,9 @@ ElementParts::ElementParts(const Json& scene, const Mesh& mesh, LocalMesh& lm) {
       for (int e : set == "all" ? every : mesh.element_sets.at(set)) {
         if (global_part[e] >= 0)
           throw InputError(
-              fmt::format("{}.elements: element {} is also in part '{}' (an element "
+              fmt::format("{}.elements: {} is also in part '{}' (an element "
                           "belongs to one part)",
-                          path, e, names[global_part[e]]));
+                          path, mesh.element_name(e), names[global_part[e]]));
         global_part[e] = static_cast<int>(names.size());
       }
       names.push_back(name);
@@ -131,9 +131,9 @@ ElementParts::ElementParts(const Json& scene, const Mesh& mesh, LocalMesh& lm) {
     for (int e = 0; e < mesh.num_elements(); ++e)
       if (global_part[e] < 0)
         throw InputError(
-            fmt::format("scene.parts: element {} is in no part (every element needs "
+            fmt::format("scene.parts: {} is in no part (every element needs "
                         "one: add a part for its element set, e.g. `all`)",
-                        e));
+                        mesh.element_name(e)));
     int k = 0;
     for (const auto& [name, pj] : parts.items()) {
       Part p;

@@ -1016,7 +1016,8 @@ void Simulation::scene_warnings() {
       warn(fmt::format(
           "scene.thermal.columns: the cell at the depth heat diffuses in the run, sqrt(kappa "
           "time.end) = {:.3g} m, is {:.3g} m thick: the column does not resolve the heated "
-          "layer and the surface temperature is not accurate (more cells or a larger grading)",
+          "layer and the surface temperature is not accurate (more cells, or a grading that makes "
+          "the cells near that depth thinner than it)",
           d, dz));
   }
   if (body_size_ > 10.0)
@@ -1133,6 +1134,7 @@ double Simulation::start_run(bool restart) {
   // the global mesh has served (partition, output mesh); its sets and surfaces stay for messages
   mesh_.x0 = {};
   mesh_.hex = {};
+  mesh_.element_tags = {};
   return t_ckpt;
 }
 

@@ -359,7 +359,10 @@ void read_elements(Cursor& c, const std::string& path, const NodeTagMap& tags,
         if (id < 0) c.fail("node tag " + std::to_string(t) + " is not defined in $Nodes");
         conn[k] = id;
       }
-      if (type == kHex) mesh.hex.push_back(conn);
+      if (type == kHex) {
+        mesh.hex.push_back(conn);
+        mesh.element_tags.push_back(etag);
+      }
       for (Group* g : block_groups) {
         g->nodes.insert(g->nodes.end(), conn.begin(), conn.begin() + nn);
         if (type == kHex && dim == 3) g->elements.push_back(mesh.num_elements() - 1);

@@ -28,6 +28,12 @@ void add_surface_node_sets(Mesh& mesh) {
   }
 }
 
+std::string Mesh::element_name(int e) const {
+  if (e >= 0 && static_cast<size_t>(e) < element_tags.size())
+    return fmt::format("element {} of the mesh file (grip's {})", element_tags[e], e);
+  return fmt::format("element {}", e);
+}
+
 void check_mesh(const Mesh& mesh, const std::string& source) {
   // The Jacobian determinant at each corner is the triple product of its three edges; all eight
   // positive is the usual validity test of a trilinear hex.
@@ -45,9 +51,9 @@ void check_mesh(const Mesh& mesh, const std::string& source) {
                          a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
       if (!(det > 0.0))
         throw InputError(
-            fmt::format("{}: element {} is inverted or degenerate at its corner {} "
+            fmt::format("{}: {} is inverted or degenerate at its corner {} "
                         "(check the node order: 0-3 bottom counter-clockwise)",
-                        source, e, c));
+                        source, mesh.element_name(e), c));
     }
   }
 }

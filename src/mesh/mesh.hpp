@@ -31,6 +31,10 @@ struct Mesh {
   std::map<std::string, std::vector<int>> element_sets;
   /// why the mesh has the sets it has, for messages that name its sets ("" for the generators)
   std::string sets_note;
+  /// the mesh file's tag of each element (Gmsh), for messages; empty for the generators
+  std::vector<long long> element_tags;
+  /// "element E" in messages: the file's tag where there is one ("element 70 of the mesh file")
+  std::string element_name(int e) const;
 
   int num_nodes() const { return static_cast<int>(x0.size() / 3); }
   int num_elements() const { return static_cast<int>(hex.size()); }

@@ -294,6 +294,7 @@ struct HandMesh {
   bool bad_quad = false;  // top quad not a face of the hex
   bool tet = false;       // an extra tetrahedron block
   bool no_hex = false;
+  bool flipped = false;  // the hex's top face listed first: left-handed
 
   std::string text() const {
     auto t = [&](int i) { return std::to_string(mult * i); };
@@ -310,9 +311,13 @@ struct HandMesh {
     s += "0 1 15 1\n1 " + t(5) + "\n";
     s += "2 1 3 1\n2 " + t(5) + " " + t(2) + " " + t(8) + " " + t(1) + "\n";
     s += "2 2 3 1\n3 " + t(3) + " " + t(7) + " " + t(4) + " " + t(bad_quad ? 8 : 6) + "\n";
-    if (!no_hex) {
+    if (!no_hex && !flipped) {
       s += "3 1 5 1\n4 " + t(5) + " " + t(2) + " " + t(8) + " " + t(1) + " " + t(3) + " " + t(7) +
            " " + t(4) + " " + t(6) + "\n";
+    }
+    if (!no_hex && flipped) {
+      s += "3 1 5 1\n4 " + t(3) + " " + t(7) + " " + t(4) + " " + t(6) + " " + t(5) + " " + t(2) +
+           " " + t(8) + " " + t(1) + "\n";
     }
     if (tet) s += "3 1 4 1\n5 " + t(5) + " " + t(2) + " " + t(8) + " " + t(3) + "\n";
     s += "$EndElements\n";
@@ -327,6 +332,7 @@ void check_hand_mesh(const grip::Mesh& m) {
   ASSERT_EQ(m.num_elements(), 1);
   // 0-based ids in order of appearance: tag k -> id k-1.
   EXPECT_EQ(m.hex[0], (std::array<int, 8>{4, 1, 7, 0, 2, 6, 3, 5}));
+  EXPECT_EQ(m.element_tags, (std::vector<long long>{4}));  // the file's tag, for messages
   EXPECT_EQ(node(m, 4), (Vec3{0, 0, 0}));
   EXPECT_EQ(node(m, 3), (Vec3{1, 1, 1}));
   EXPECT_NEAR(hex_volume(m, m.hex[0]), 1.0, 1e-14);
@@ -357,6 +363,16 @@ TEST(GmshReader, HandWrittenSparseTags) {
   h.mult = 1000000000LL;  // tags far apart and beyond int range
   const grip::Mesh m = grip::read_gmsh(write_file("hand_sparse.msh", h.text()));
   check_hand_mesh(m);
+}
+
+TEST(GmshReader, LeftHandedElementNamedByItsTag) {
+  HandMesh h;
+  h.flipped = true;
+  const std::string path = write_file("hand_flipped.msh", h.text());
+  const std::string msg = read_error(path);
+  EXPECT_NE(msg.find(path + ": element 4 of the mesh file (grip's 0) is inverted or degenerate"),
+            std::string::npos)
+      << msg;
 }
 
 TEST(GmshReader, MissingFile) {
