@@ -5,6 +5,7 @@
 // the damped transient, e^(-alpha t / 2) ~ 1e-8, on forces of O(100 N)).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -94,13 +95,19 @@ TEST(ContactPairs, NodeInTwoPairsHasItsWholeEnergyDensity) {
       o.output_dir + "/fields.h5",
       {"frictional_energy", "frictional_energy_density", "road_facing_area"});
   const auto &E = f.fields[0].back(), &rho = f.fields[1].back(), &A = f.fields[2].back();
-  double sum = 0;
+  double sum = 0, worst = 0;
   int both = 0;
   for (size_t i = 0; i < E.size(); ++i) {
     EXPECT_NEAR(rho[i] * A[i], E[i], 1e-12 * D) << "node " << i;
+    worst = std::max(worst, std::abs(rho[i] * A[i] - E[i]) / D);
     sum += rho[i] * A[i];
     both += E[i] > 0 && rho[i] > 0;
   }
   EXPECT_NEAR(sum, D, 1e-12 * D);
   EXPECT_GT(both, 0);
+  grip::test::record("two contact pairs with friction, edge nodes in both",
+                     "sum of density x road_facing_area / frictional_dissipation - 1", sum / D - 1,
+                     1e-12);
+  grip::test::record("two contact pairs with friction, edge nodes in both",
+                     "worst node |density x area - frictional_energy| / dissipation", worst, 1e-12);
 }

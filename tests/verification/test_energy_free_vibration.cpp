@@ -8,7 +8,7 @@
 // of any kind (bulk viscosity b1 = b2 = 0, no mass-proportional damping). The run covers 7.5 ms,
 // i.e. 10 periods.
 //
-// The history's energy_error is |KE + IE + D - W - E0| / max(KE, IE, |W|), with W the work of
+// The balance |KE + IE + D - W - E0| / max(KE, IE, |W|) of each row, with W the work of
 // the pressure integrated (trapezoidal) from its actual power f_ext . v: the balance holds for
 // a follower load whether or not the load is conservative, so it measures the time integration
 // only. Requirement: below 0.5 % over the 10 periods.
@@ -102,19 +102,33 @@ void check_free_vibration(const std::string& formulation, const std::string& lab
   // measure of the integration (documented in simulation.cpp; here 0.6 % at step 10, just
   // after the ramp, 0.29 % at step 12 and below 0.1 % from step 16 to 99). Step 100 is
   // t = 0.58 ms, before the first maximum; the check covers the following 9.4 periods.
-  double err_max = 0, t_worst = 0;
-  for (const auto& r : res.history)
-    if (r[iS] >= 100 && r[iE] > err_max) err_max = r[iE], t_worst = r[it];
+  // The history's energy_error divides by the largest energy so far (Abaqus' measure); the
+  // requirement is checked with the stricter instantaneous scale max(KE, IE, |W|) of the row
+  // too, which is small where the block turns back (measured 0.13 % / 0.50 % / 0.23 % for
+  // reduced / assumed_strain / one_point_fbar against 0.016-0.018 % with the running scale).
+  double err_max = 0, t_worst = 0, inst_max = 0;
+  const double E0 = res.history.front()[iK] + res.history.front()[iU] + res.history.front()[iD] -
+                    res.history.front()[iW];
+  for (const auto& r : res.history) {
+    if (r[iS] < 100) continue;
+    if (r[iE] > err_max) err_max = r[iE], t_worst = r[it];
+    const double E = r[iK] + r[iU] + r[iD] - r[iW];
+    const double scale = std::max({r[iK], r[iU], std::abs(r[iW])});
+    if (scale > 0) inst_max = std::max(inst_max, std::abs(E - E0) / scale);
+  }
+  EXPECT_LE(err_max, inst_max * (1 + 1e-12));  // the running scale is never the smaller
+  EXPECT_LT(inst_max, 5e-3);
   const auto& last = res.history.back();
   std::printf(
       "  final KE %.4g J, IE %.4g J, W %.4g J; max energy_error %.3g at t = %.4g ms "
-      "(run's max_energy_error %.3g)\n",
-      last[iK], last[iU], last[iW], err_max, 1e3 * t_worst, res.max_energy_error);
+      "(run's max_energy_error %.3g); against the row's own scale %.3g\n",
+      last[iK], last[iU], last[iW], err_max, 1e3 * t_worst, res.max_energy_error, inst_max);
   EXPECT_LT(err_max, 5e-3);
   EXPECT_LT(res.max_energy_error, 5e-3);
   const std::string fv = "free vibration of a neo-Hookean block, no damping" + label;
   grip::test::record(fv, "max energy error from step 100", err_max, 5e-3)
-      .note("dt_safety 0.5; O(dt^2) in the high modes");
+      .note("dt_safety 0.5; O(dt^2) in the high modes; the largest energy so far as the scale");
+  grip::test::record(fv, "the same against the row's own max(KE, IE, |W|)", inst_max, 5e-3);
   grip::test::record(fv, "periods covered", periods, 9.5).check("ge");
   // the kinetic energy is a large share of the total at some time after the ramp
   double kmax = 0;
