@@ -43,6 +43,14 @@ void validate(const ThermalSettings& s) {
 
 }  // namespace
 
+std::vector<double> column_cell_sizes(double depth, int cells, double grading) {
+  std::vector<double> dz(cells);
+  const double g = grading;
+  dz[0] = g == 1.0 ? depth / cells : depth * (g - 1) / (std::pow(g, cells) - 1);
+  for (int j = 1; j < cells; ++j) dz[j] = g * dz[j - 1];
+  return dz;
+}
+
 SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology& surface,
                          MPI_Comm comm, GhostUpdate ghost_update)
     : s_(settings), comm_(comm), ghost_update_(std::move(ghost_update)) {
@@ -78,14 +86,8 @@ SurfaceHeat::SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology&
   nloss_ = layer_ ? 2 : 1;
   nc_ = nT_ + nloss_;
   H_ = layer_ ? s_.bulk_conductance : 0.0;
-  dz_.resize(nT_);
-  if (layer_) {
-    dz_[0] = s_.layer_thickness;
-  } else {
-    const double g = s_.grading;
-    dz_[0] = g == 1.0 ? s_.depth / nT_ : s_.depth * (g - 1) / (std::pow(g, nT_) - 1);
-    for (int j = 1; j < nT_; ++j) dz_[j] = g * dz_[j - 1];
-  }
+  dz_ = layer_ ? std::vector<double>{s_.layer_thickness}
+               : column_cell_sizes(s_.depth, nT_, s_.grading);
   cinv_.resize(nT_);
   for (int j = 0; j < nT_; ++j) cinv_[j] = 1.0 / (s_.rho * s_.c * dz_[j]);
   G_.resize(std::max(nT_ - 1, 0));

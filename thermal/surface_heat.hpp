@@ -105,6 +105,10 @@ struct ThermalEnergy {
   double residual() const { return input - (stored - stored_initial) - convection - bulk; }
 };
 
+/// The cell sizes of a column of `cells` cells over `depth`, each `grading` times the one above
+/// it (finest at the surface): dz_0 = D (g - 1) / (g^N - 1), D / N for g = 1.
+std::vector<double> column_cell_sizes(double depth, int cells, double grading);
+
 class SurfaceHeat : public OdeSystem {
  public:
   SurfaceHeat(const ThermalSettings& settings, const SurfaceTopology& surface,

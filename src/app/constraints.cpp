@@ -267,18 +267,13 @@ std::vector<std::unique_ptr<Constraint>> build_constraints(const Json& constrain
       if (i < lm.num_owned) o.push_back(i);
     return o;
   };
+  // the overlaps that cannot hold are check_node_overlaps' input errors (on the global mesh)
   std::vector<int> taken(lm.num_local(), 0);  // bit d: component d has a motion
-  std::vector<std::string> plate_of(lm.num_local());
+  std::vector<char> on_plate(lm.num_local(), 0);
   for (const auto& [name, c] : constraints.items())
     if (c.at("type") == "rigid_plate")
-      for (int i : node_set(mesh, lm, c.at("nodes"), "scene.constraints." + name + ".nodes")) {
-        if (!plate_of[i].empty())
-          throw InputError(
-              fmt::format("scene.constraints.{}.nodes: node {} is also on the rigid "
-                          "plate '{}' (a node belongs to one plate)",
-                          name, lm.node_gid[i], plate_of[i]));
-        plate_of[i] = name;
-      }
+      for (int i : node_set(mesh, lm, c.at("nodes"), "scene.constraints." + name + ".nodes"))
+        on_plate[i] = 1;
   // the entries from the last to the first: a later entry takes the components it shares
   std::vector<std::unique_ptr<PrescribedMotion>> motions;
   std::vector<std::unique_ptr<RigidPlate>> plates;
@@ -310,24 +305,8 @@ std::vector<std::unique_ptr<Constraint>> build_constraints(const Json& constrain
         std::make_unique<PrescribedMotion>(name, type == "velocity", mask, value,
                                            amplitude_from(c.at("amplitude"), path + ".amplitude"));
     for (int i : nodes) {
-      if (!plate_of[i].empty()) {
-        // consistent with the plate only if it holds these components at zero, as the plate
-        // does with its fixed ones: then the plate takes the node
-        const auto& pf = constraints.at(plate_of[i]).at("fixed");
-        bool consistent = value == 0.0;
-        for (int d = 0; d < 3; ++d)
-          if (mask & (1 << d)) {
-            bool fixed = false;
-            for (const auto& comp : pf) fixed |= component_index(comp) == d;
-            consistent &= fixed;
-          }
-        if (consistent) continue;
-        throw InputError(
-            fmt::format("{}.nodes: node {} is on the rigid plate '{}' (a plate's "
-                        "nodes move with the plate; only a zero motion of a "
-                        "component the plate holds fixed may overlap it)",
-                        path, lm.node_gid[i], plate_of[i]));
-      }
+      // a zero motion of components the plate holds fixed: the plate takes the node
+      if (on_plate[i]) continue;
       const int free = mask & ~taken[i];
       if (free && i < lm.num_owned) m->add_node(i, free);
       taken[i] |= mask;

@@ -62,7 +62,8 @@ class RigidPlate : public Constraint {
 /// Builds scene.constraints in history order (prescribed motions first, then plates, each in
 /// the file's order). Each node component has at most one prescribed motion: where entries
 /// overlap, the later entry in the file takes the component. A rigid plate's nodes may not be
-/// constrained by another entry, except by a zero motion of a component the plate holds fixed.
+/// constrained by another entry, except by a zero motion of a component the plate holds fixed
+/// (check_node_overlaps refuses the rest before this is called).
 /// The nodes that two entries claim in ways that cannot both hold (a node on two rigid plates,
 /// a prescribed motion of a plate's node other than a zero motion of a component the plate
 /// holds fixed, a rigid body's node held by a constraint): InputError naming the entry and the

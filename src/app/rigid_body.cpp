@@ -220,29 +220,16 @@ void RigidBody::load(const std::vector<double>& buf, size_t& pos) {
   pos += 4;
 }
 
-std::vector<std::unique_ptr<Constraint>> build_rigid_bodies(const Json& bodies,
-                                                            const Json& constraints,
-                                                            const Mesh& mesh, const LocalMesh& lm) {
+std::vector<std::unique_ptr<Constraint>> build_rigid_bodies(const Json& bodies, const Mesh& mesh,
+                                                            const LocalMesh& lm) {
   std::vector<std::unique_ptr<Constraint>> out;
-  if (bodies.empty()) return out;
-  // which entry holds each node: a body's nodes are its own
-  std::vector<std::string> held(lm.num_local());
-  for (const auto& [name, c] : constraints.items())
-    for (int i : node_set(mesh, lm, c.at("nodes"), "scene.constraints." + name + ".nodes"))
-      held[i] = "scene.constraints." + name;
+  // a body's nodes are its own: check_node_overlaps refuses a node another entry holds
   for (const auto& [name, b] : bodies.items()) {
     const std::string path = "scene.rigid_bodies." + name;
     RigidBody::Spec s;
     s.name = name;
-    for (int i : node_set(mesh, lm, b.at("nodes"), path + ".nodes")) {
-      if (!held[i].empty())
-        throw InputError(
-            fmt::format("{}.nodes: node {} is also held by {} (a body's nodes "
-                        "move with the body only)",
-                        path, lm.node_gid[i], held[i]));
-      held[i] = path;
+    for (int i : node_set(mesh, lm, b.at("nodes"), path + ".nodes"))
       if (i < lm.num_owned) s.nodes.push_back(i);
-    }
     unit_vector(b.at("axis"), path + ".axis", s.axis);
     if (b.contains("center")) {
       s.has_center = true;

@@ -83,10 +83,10 @@ class RigidBody : public Constraint {
   double added_reaction_[3] = {0, 0, 0}, added_moment_ = 0;  ///< of the added mass, inertia
 };
 
-/// Builds scene.rigid_bodies. A body's nodes may be in no other body and in no constraint.
-std::vector<std::unique_ptr<Constraint>> build_rigid_bodies(const Json& bodies,
-                                                            const Json& constraints,
-                                                            const Mesh& mesh, const LocalMesh& lm);
+/// Builds scene.rigid_bodies. A body's nodes may be in no other body and in no constraint
+/// (check_node_overlaps, before it).
+std::vector<std::unique_ptr<Constraint>> build_rigid_bodies(const Json& bodies, const Mesh& mesh,
+                                                            const LocalMesh& lm);
 
 /// One line per body of scene.rigid_bodies whose prescribed spin at t = 0 differs by more than
 /// 1 % from the spin scene.initial_velocity gives its nodes (an amplitude that starts at 0

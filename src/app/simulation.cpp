@@ -50,6 +50,7 @@
 #include "parallel/exchange.hpp"
 #include "parallel/partition.hpp"
 #include "physics/element_block.hpp"
+#include "thermal/surface_heat.hpp"
 
 namespace grip {
 
@@ -284,8 +285,7 @@ void Simulation::assemble() {
   T0_ = scene_.at("thermal").at("initial_temperature");
   check_node_overlaps(scene_.at("constraints"), scene_.at("rigid_bodies"), mesh_);
   constraints_ = build_constraints(scene_.at("constraints"), mesh_, lm_);
-  for (auto& b :
-       build_rigid_bodies(scene_.at("rigid_bodies"), scene_.at("constraints"), mesh_, lm_))
+  for (auto& b : build_rigid_bodies(scene_.at("rigid_bodies"), mesh_, lm_))
     constraints_.push_back(std::move(b));
   loads_ = build_loads(scene_.at("loads"), mesh_, lm_);
   if (!loads_.empty()) f_ext_.assign(3 * size_t(n), 0.0);
@@ -1008,10 +1008,12 @@ void Simulation::scene_warnings() {
     const Json& col = th.at("columns");
     const double kappa = th.at("conductivity").get<double>() /
                          (th.at("density").get<double>() * th.at("specific_heat").get<double>());
-    const double d = std::sqrt(kappa * t_end), g = col.at("grading"), D = col.at("depth");
-    const int n = col.at("cells");
-    double dz = g == 1.0 ? D / n : D * (g - 1) / (std::pow(g, n) - 1), top = 0;
-    for (int j = 0; j + 1 < n && top + dz < d; ++j) top += dz, dz *= g;
+    const double d = std::sqrt(kappa * t_end);
+    const std::vector<double> cells =
+        thermal::column_cell_sizes(col.at("depth"), col.at("cells"), col.at("grading"));
+    size_t j = 0;  // the cell that holds the depth d (or the last)
+    for (double top = 0; j + 1 < cells.size() && top + cells[j] < d; ++j) top += cells[j];
+    const double dz = cells[j];
     if (dz > d)
       warn(fmt::format(
           "scene.thermal.columns: the cell at the depth heat diffuses in the run, sqrt(kappa "
